@@ -1,0 +1,149 @@
+"""Timings of the calculation core and of compass-cli's cold start.
+
+Run by hand (not part of the tests):  uv run python benchmarks/bench_core.py
+Each figure is the best of several repeats of a timed loop (timeit), so it
+shows what the code costs, not what else the machine was doing.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import platform
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+import timeit
+from collections.abc import Callable
+
+import numpy as np
+
+from compass_gui.core import (
+    DeviationModel,
+    InstrumentErrors,
+    Observation,
+    Ship,
+    fit_lambda,
+    fit_swing,
+    monte_carlo_update_errors,
+    single_heading_update,
+)
+
+TARGETS = {"table": 1e-3, "fit": 2e-3, "monte carlo": 1.0, "cli": 0.3}
+
+
+def best(function: Callable[[], object], repeat: int = 7, number: int | None = None) -> float:
+    """Best time of one call, in seconds."""
+    timer = timeit.Timer(function)
+    if number is None:
+        number, _ = timer.autorange()
+    return min(timer.repeat(repeat=repeat, number=number)) / number
+
+
+def report(name: str, seconds: float, target: float | None = None) -> None:
+    shown = f"{seconds * 1e3:9.3f} ms"
+    verdict = (
+        ""
+        if target is None
+        else f"   target < {target * 1e3:g} ms: {'met' if seconds < target else 'MISSED'}"
+    )
+    print(f"{name:<46}{shown}{verdict}")
+
+
+def main() -> None:
+    print(
+        f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}, numpy {np.__version__}"
+    )
+    rng = np.random.default_rng(1)
+    ship = Ship.random(rng, compensated=False)
+    card = ship.coefficients()
+    model = DeviationModel(card)
+    headings = np.arange(0.0, 360.0, 1.0)
+
+    report(
+        "table by compass heading, 360 rows",
+        best(lambda: DeviationModel(card).table_by_compass(headings)),
+        TARGETS["table"],
+    )
+    report("table by magnetic heading, 360 rows", best(lambda: model.table_by_magnetic(headings)))
+
+    swing = ship.readings_by_compass(
+        np.arange(0.0, 360.0, 15.0), deviation_noise_deg=0.3, force_noise_rel=0.005, rng=rng
+    )
+    observations = [
+        Observation(float(c), float(d), float(f))
+        for c, d, f in zip(swing.compass_deg, swing.deviation_deg, swing.force, strict=True)
+    ]
+    report("fit, 24 headings, deviations", best(lambda: fit_swing(observations)), TARGETS["fit"])
+    report(
+        "fit, 24 headings, deviations + forces (λ)",
+        best(lambda: fit_swing(observations, swing.shore_force)),
+    )
+    eight = observations[::3]
+    report(
+        "λ fit, 8 headings, with the card", best(lambda: fit_lambda(eight, swing.shore_force, card))
+    )
+    report(
+        "λ fit, 8 headings, joint with deviations",
+        best(lambda: fit_lambda(eight, swing.shore_force)),
+    )
+    report(
+        "single-heading update",
+        best(
+            lambda: single_heading_update(
+                card, ship.lam, 63.0, 2.0, float(swing.force[4]), swing.shore_force
+            )
+        ),
+    )
+    errors = InstrumentErrors()
+    report(
+        "Monte Carlo, 10⁶ trials, one heading",
+        best(
+            lambda: monte_carlo_update_errors(
+                np.array([45.0]), errors, 1_000_000, coefficients=card, rng=rng
+            ),
+            repeat=3,
+            number=1,
+        ),
+        TARGETS["monte carlo"],
+    )
+    report(
+        "Monte Carlo, 10⁶ trials on each of 24 headings",
+        best(
+            lambda: monte_carlo_update_errors(
+                np.arange(0.0, 360.0, 15.0), errors, 1_000_000, rng=rng
+            ),
+            repeat=3,
+            number=1,
+        ),
+    )
+    cli_cold_start()
+
+
+def cli_cold_start() -> None:
+    """Wall time of `compass-cli table card.json` in a fresh process, best of 10."""
+    script = shutil.which("compass-cli") or os.path.join(
+        os.path.dirname(sys.executable), "compass-cli"
+    )
+    with tempfile.TemporaryDirectory() as folder:
+        path = os.path.join(folder, "card.json")
+        with open(path, "w", encoding="utf-8") as handle:
+            json.dump(
+                {
+                    "coefficients": {"A": 0.2, "B": 1.8, "C": -2.4, "D": 1.0, "E": 0.3},
+                    "lambda": 0.88,
+                },
+                handle,
+            )
+        times = []
+        for _ in range(10):
+            start = time.perf_counter()
+            subprocess.run([script, "table", path], check=True, capture_output=True)
+            times.append(time.perf_counter() - start)
+    report("compass-cli table, cold start (process)", min(times), TARGETS["cli"])
+
+
+if __name__ == "__main__":
+    main()

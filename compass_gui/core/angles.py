@@ -1,0 +1,265 @@
+"""Reading and writing the angles people enter: headings, deviations, variation.
+
+Conventions (DOMAIN.md): headings clockwise from north, 0 ≤ h < 360;
+deviation and variation easterly positive.
+
+Accepted entry formats, as seamen write them::
+
+    3.5   -1.2   +2   3,5   3.5E   1.2 W   E 3.5   1°30'W   1 30 W
+    +2°15′   1°30'15"   045   45   045.5   045°30'
+
+Anything else is refused with an :class:`InputError` that names the field and
+shows an example of what is accepted.
+
+>>> parse_deviation("1°30'W")
+-1.5
+>>> parse_heading("045")
+45.0
+>>> format_deviation(-1.5, style="letter")
+'1.5° W'
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from typing import Literal
+
+import numpy as np
+
+from compass_gui.core.errors import InputError
+
+__all__ = [
+    "DEVIATION_EXAMPLE",
+    "HEADING_EXAMPLE",
+    "format_deviation",
+    "format_heading",
+    "parse_deviation",
+    "parse_heading",
+    "parse_signed_angle",
+    "wrap180",
+    "wrap360",
+    "wrap360_array",
+]
+
+HEADING_EXAMPLE = "045, 45, 045.5 or 045°30'"
+DEVIATION_EXAMPLE = "3.5, -1.2, 3.5E, 1.2 W or 1°30'W"
+
+AngleStyle = Literal["sign", "letter", "dm"]
+
+# Typographic variants people paste from documents, mapped to what we parse.
+_NORMALISE = str.maketrans(
+    {
+        "\u2212": "-",  # minus sign
+        "\u2013": "-",  # en dash
+        "\u2012": "-",
+        "\u2032": "'",  # prime
+        "\u2019": "'",
+        "\u00b4": "'",
+        "`": "'",
+        "\u2033": '"',  # double prime
+        "\u201d": '"',
+        "\u00ba": "°",  # masculine ordinal, often typed for a degree sign
+        "\u02da": "°",
+        "\u00a0": " ",
+    }
+)
+
+_EAST = {"E", "EAST"}
+_WEST = {"W", "WEST"}
+_LETTER_RE = re.compile(
+    r"^(?P<letter>[A-Za-z]+)\s*(?P<rest>.*)$|^(?P<rest2>.*?)\s*(?P<letter2>[A-Za-z]+)$"
+)
+_TOKEN_RE = re.compile(r"\s*(\d+(?:\.\d*)?|\.\d+)\s*(°|''|'|\")?")
+_UNIT_RANK = {"°": 0, "'": 1, "''": 2, '"': 2}
+
+
+def wrap360(angle_deg: float) -> float:
+    """Return the angle in [0, 360)."""
+    wrapped = math.fmod(angle_deg, 360.0)
+    if wrapped < 0.0:
+        wrapped += 360.0
+    # fmod of a tiny negative number plus 360 rounds to 360.0 itself
+    return 0.0 if wrapped >= 360.0 else wrapped
+
+
+def wrap360_array(angles_deg: np.ndarray | float) -> np.ndarray:
+    """Element-wise :func:`wrap360` (np.mod alone can return 360.0 for −1e-15)."""
+    wrapped = np.mod(np.asarray(angles_deg, dtype=float), 360.0)
+    return np.where(wrapped >= 360.0, 0.0, wrapped)
+
+
+def wrap180(angle_deg: float) -> float:
+    """Return the angle in (-180, 180]."""
+    wrapped = wrap360(angle_deg)
+    return wrapped - 360.0 if wrapped > 180.0 else wrapped
+
+
+def _clean(text: str) -> str:
+    text = text.translate(_NORMALISE).strip()
+    # A decimal comma (3,5) is how most of Europe writes numbers.
+    return re.sub(r"(?<=\d),(?=\d)", ".", text)
+
+
+def _magnitude(body: str) -> float | None:
+    """Parse ``12.5``, ``12°30'``, ``12 30``, ``12°30'15"``; None if it is none of them."""
+    position = 0
+    parts: list[tuple[str, str | None]] = []
+    while position < len(body):
+        match = _TOKEN_RE.match(body, position)
+        if match is None or match.end() == position:
+            return None
+        parts.append((match.group(1), match.group(2)))
+        position = match.end()
+        if body[position:].strip() == "":
+            break
+    if not parts or len(parts) > 3:
+        return None
+    value = 0.0
+    previous_rank = -1
+    for index, (number, unit) in enumerate(parts):
+        rank = _UNIT_RANK[unit] if unit is not None else index
+        if rank <= previous_rank or rank > 2:
+            return None
+        previous_rank = rank
+        is_last = index == len(parts) - 1
+        if "." in number and not is_last:
+            return None  # 1.5 30 mixes a decimal degree with minutes
+        amount = float(number)
+        if rank > 0 and amount >= 60.0:
+            return None
+        value += amount / (60.0**rank)
+    return value
+
+
+def _finite(value: float, field: str, example: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise InputError(field, f"expected a number like {example}, got {value!r}")
+    number = float(value)
+    if not math.isfinite(number):
+        raise InputError(field, f"{number} is not a number; write it like {example}")
+    return number
+
+
+def parse_signed_angle(
+    text: str | float,
+    field: str = "angle",
+    *,
+    limit_deg: float = 180.0,
+    example: str = DEVIATION_EXAMPLE,
+) -> float:
+    """Parse a signed angle, easterly positive (deviation, variation, gyro error).
+
+    A sign (+/-) or a letter (E/W, before or after) may give the direction,
+    not both. Numbers (from JSON) are accepted as they are.
+    """
+    if not isinstance(text, str):
+        value = _finite(text, field, example)
+    else:
+        cleaned = _clean(text)
+        if not cleaned:
+            raise InputError(field, f"is empty; write it like {example}")
+        letter_match = _LETTER_RE.match(cleaned)
+        direction = 1.0
+        body = cleaned
+        if letter_match:
+            letter = (letter_match.group("letter") or letter_match.group("letter2")).upper()
+            body = (letter_match.group("rest") or letter_match.group("rest2") or "").strip()
+            if letter in _EAST:
+                direction = 1.0
+            elif letter in _WEST:
+                direction = -1.0
+            else:
+                raise InputError(field, f"cannot read {text!r}; write it like {example}")
+        sign = 1.0
+        if body and body[0] in "+-":
+            if letter_match:
+                raise InputError(
+                    field, f"{text!r} has both a sign and E/W; give one of them, like {example}"
+                )
+            sign = -1.0 if body[0] == "-" else 1.0
+            body = body[1:].strip()
+        magnitude = _magnitude(body)
+        if magnitude is None:
+            raise InputError(field, f"cannot read {text!r}; write it like {example}")
+        value = sign * direction * magnitude
+    if abs(value) > limit_deg:
+        raise InputError(field, f"{value:g}° is beyond ±{limit_deg:g}°; check the reading")
+    return value + 0.0  # turn -0.0 into 0.0
+
+
+def parse_deviation(text: str | float, field: str = "deviation") -> float:
+    """Parse a deviation in degrees, easterly positive (|δ| ≤ 90°).
+
+    >>> parse_deviation("3.5E"), parse_deviation("1 30 W"), parse_deviation("-1,2")
+    (3.5, -1.5, -1.2)
+    """
+    return parse_signed_angle(text, field, limit_deg=90.0)
+
+
+def parse_heading(text: str | float, field: str = "heading") -> float:
+    """Parse a heading or bearing in degrees, returned in [0, 360).
+
+    360 is read as north (000). Signs and E/W letters are refused: a heading
+    has no direction of its own.
+
+    >>> parse_heading("045°30'"), parse_heading(360)
+    (45.5, 0.0)
+    """
+    if isinstance(text, str):
+        cleaned = _clean(text)
+        if not cleaned:
+            raise InputError(field, f"is empty; write it like {HEADING_EXAMPLE}")
+        value = _magnitude(cleaned)
+        if value is None:
+            raise InputError(field, f"cannot read {text!r}; write it like {HEADING_EXAMPLE}")
+    else:
+        value = _finite(text, field, HEADING_EXAMPLE)
+    if not 0.0 <= value <= 360.0:
+        raise InputError(field, f"{value:g}° is outside 0–360; write it like {HEADING_EXAMPLE}")
+    return wrap360(value)
+
+
+def _dm(value_deg: float, minute_decimals: int = 0) -> tuple[int, float]:
+    """Split a non-negative angle into whole degrees and rounded minutes."""
+    total_minutes = round(value_deg * 60.0, minute_decimals)
+    degrees = int(total_minutes // 60)
+    minutes = total_minutes - 60 * degrees
+    return degrees, minutes
+
+
+def format_heading(heading_deg: float, decimals: int = 1, *, dm: bool = False) -> str:
+    """Format a heading as ``045.0°`` (or ``045°30′`` with ``dm``).
+
+    >>> format_heading(5), format_heading(359.96), format_heading(45.5, dm=True)
+    ('005.0°', '000.0°', '045°30′')
+    """
+    if dm:
+        degrees, minutes = _dm(wrap360(heading_deg))
+        return f"{degrees % 360:03d}°{minutes:02.0f}′"
+    rounded = round(wrap360(heading_deg), decimals)
+    if rounded >= 360.0:
+        rounded = 0.0
+    width = 4 + decimals if decimals > 0 else 3
+    return f"{rounded:0{width}.{decimals}f}°"
+
+
+def format_deviation(deviation_deg: float, decimals: int = 1, *, style: AngleStyle = "sign") -> str:
+    """Format a deviation: ``+1.5°``, ``1.5° E`` (letter) or ``1°30′ E`` (dm).
+
+    Zero (after rounding) has no sign or letter.
+
+    >>> format_deviation(1.5), format_deviation(-0.04), format_deviation(-1.5, style="dm")
+    ('+1.5°', '0.0°', '1°30′ W')
+    """
+    if style == "dm":
+        degrees, minutes = _dm(abs(deviation_deg))
+        if degrees == 0 and minutes == 0:
+            return "0°00′"
+        return f"{degrees}°{minutes:02.0f}′ {'E' if deviation_deg > 0 else 'W'}"
+    rounded = round(deviation_deg, decimals)
+    if rounded == 0.0:
+        return f"{0.0:.{decimals}f}°"
+    if style == "letter":
+        return f"{abs(rounded):.{decimals}f}° {'E' if rounded > 0 else 'W'}"
+    return f"{rounded:+.{decimals}f}°"

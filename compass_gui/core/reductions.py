@@ -1,0 +1,143 @@
+"""Where a deviation comes from: reductions of the observations.
+
+* Leading line (transit) or distant object: δ = (true bearing − variation) − compass bearing.
+* Gyrocompass: magnetic heading = gyro heading + gyro error − variation; δ = magnetic − compass.
+* GNSS (satellite compass) true heading: magnetic = true − variation; δ = magnetic − compass.
+
+Signs: variation, gyro error and deviation are easterly positive (DOMAIN.md).
+Each reduction keeps its inputs and the formula with the numbers put in, so a
+wizard can show the officer how the deviation was reached.
+
+>>> r = from_transit(true_bearing_deg=123.4, variation_deg=5.0, compass_bearing_deg=116.9)
+>>> round(r.deviation_deg, 1), r.formula
+(1.5, 'δ = (TB − d) − CB = (123.4° − (+5.0°)) − 116.9° = +1.5°')
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Literal
+
+from compass_gui.core.angles import format_deviation, format_heading, wrap180, wrap360
+from compass_gui.core.errors import InputError
+
+__all__ = [
+    "SOURCES",
+    "Reduction",
+    "direct",
+    "from_distant_object",
+    "from_gnss",
+    "from_gyro",
+    "from_transit",
+]
+
+Source = Literal["transit", "object", "gyro", "gnss", "direct"]
+SOURCES: tuple[Source, ...] = ("transit", "object", "gyro", "gnss", "direct")
+_PLAUSIBLE_DEG = 90.0
+
+
+@dataclass(frozen=True)
+class Reduction:
+    """A deviation with the observation it was reduced from."""
+
+    source: Source
+    deviation_deg: float
+    inputs: dict[str, float]
+    formula: str
+
+
+def _checked(value: float, name: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
+        raise InputError(name, f"expected a finite number, got {value!r}")
+    return float(value)
+
+
+def _result(deviation: float, source: Source, inputs: dict[str, float], formula: str) -> Reduction:
+    if abs(deviation) > _PLAUSIBLE_DEG:
+        raise InputError(
+            source,
+            f"these readings give a deviation of {deviation:+.1f}°, which no compass has; "
+            "check the bearings and the sign of the variation",
+        )
+    return Reduction(source, deviation + 0.0, inputs, f"{formula} = {format_deviation(deviation)}")
+
+
+def _true_minus_compass(
+    source: Source,
+    names: tuple[str, str],
+    symbols: tuple[str, str],
+    true: float,
+    variation: float,
+    compass: float,
+) -> Reduction:
+    """δ = (true − d) − compass, for a bearing (transit, object) or a heading (GNSS)."""
+    true_value = wrap360(_checked(true, names[0]))
+    var = _checked(variation, "variation")
+    compass_value = wrap360(_checked(compass, names[1]))
+    deviation = wrap180(true_value - var - compass_value)
+    formula = (
+        f"δ = ({symbols[0]} − d) − {symbols[1]} = ({format_heading(true_value)} − "
+        f"({format_deviation(var)})) − {format_heading(compass_value)}"
+    )
+    inputs = {names[0]: true_value, "variation": var, names[1]: compass_value}
+    return _result(deviation, source, inputs, formula)
+
+
+def from_transit(
+    true_bearing_deg: float, variation_deg: float, compass_bearing_deg: float
+) -> Reduction:
+    """δ from a leading line: its true bearing (chart), the variation, its compass bearing."""
+    return _true_minus_compass(
+        "transit",
+        ("true_bearing", "compass_bearing"),
+        ("TB", "CB"),
+        true_bearing_deg,
+        variation_deg,
+        compass_bearing_deg,
+    )
+
+
+def from_distant_object(
+    true_bearing_deg: float, variation_deg: float, compass_bearing_deg: float
+) -> Reduction:
+    """δ from a distant object's true bearing (from the position), as for a transit."""
+    reduction = from_transit(true_bearing_deg, variation_deg, compass_bearing_deg)
+    return Reduction("object", reduction.deviation_deg, reduction.inputs, reduction.formula)
+
+
+def from_gyro(
+    gyro_heading_deg: float, gyro_error_deg: float, variation_deg: float, compass_heading_deg: float
+) -> Reduction:
+    """δ from the gyrocompass: MH = GH + gyro error − d; δ = MH − CH."""
+    gh = wrap360(_checked(gyro_heading_deg, "gyro_heading"))
+    ge = _checked(gyro_error_deg, "gyro_error")
+    var = _checked(variation_deg, "variation")
+    ch = wrap360(_checked(compass_heading_deg, "compass_heading"))
+    deviation = wrap180(gh + ge - var - ch)
+    formula = (
+        f"δ = (GH + ΔG − d) − CH = ({format_heading(gh)} + ({format_deviation(ge)}) "
+        f"− ({format_deviation(var)})) − {format_heading(ch)}"
+    )
+    inputs = {"gyro_heading": gh, "gyro_error": ge, "variation": var, "compass_heading": ch}
+    return _result(deviation, "gyro", inputs, formula)
+
+
+def from_gnss(
+    true_heading_deg: float, variation_deg: float, compass_heading_deg: float
+) -> Reduction:
+    """δ from a satellite compass's true heading: MH = TH − d; δ = MH − CH."""
+    return _true_minus_compass(
+        "gnss",
+        ("true_heading", "compass_heading"),
+        ("TH", "CH"),
+        true_heading_deg,
+        variation_deg,
+        compass_heading_deg,
+    )
+
+
+def direct(deviation_deg: float) -> Reduction:
+    """A deviation typed in as it is."""
+    deviation = _checked(deviation_deg, "deviation")
+    return _result(deviation, "direct", {"deviation": deviation}, "δ")

@@ -1,0 +1,367 @@
+"""Least-squares fit of a swing: coefficients (and λ) from observations on any headings.
+
+Deviations alone: the exact coefficients 𝔄…𝔈 minimising Σ(δ_obs − δ(ζ'))², with
+δ(ζ') the exact model by compass heading. Eq. (1) is linear in 𝔄…𝔈 given
+(δ, ζ'), which gives the start; Gauss–Newton on the model itself finishes.
+
+With deflector readings and a shore reading, the joint fit adds λ and the
+force residuals ρ_obs − λh(ζ') of eq. (4) (ρ = H_k/H), each group weighted by
+its a-priori error; the standard errors are scaled by the a-posteriori
+variance factor.
+
+A suspect reading is one whose standardised residual e/(σ√(1 − h_ii)) exceeds
+3, σ being the larger of the a-priori error and the leave-one-out estimate
+from the other readings (so neither a lucky fit nor one bad reading hides it).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from compass_gui.core.angles import format_heading, wrap360
+from compass_gui.core.coefficients import (
+    COEFFICIENT_NAMES,
+    DEG_PER_RAD,
+    EIGHT_HEADINGS,
+    ApproximateCoefficients,
+    ExactCoefficients,
+    classical_eight,
+)
+from compass_gui.core.errors import GeometryError, InputError, UnstableCompassError
+from compass_gui.core.model import DeviationModel
+
+__all__ = [
+    "DEFAULT_DEVIATION_SIGMA_DEG",
+    "DEFAULT_FORCE_SIGMA_REL",
+    "Observation",
+    "Residual",
+    "SwingFit",
+    "fit_swing",
+    "heading_gaps",
+]
+
+DEFAULT_DEVIATION_SIGMA_DEG = 0.5
+DEFAULT_FORCE_SIGMA_REL = 0.01
+DEFAULT_TOLERANCE_DEG = 3.0
+_OUTLIER_LIMIT = 3.0
+_GAP_LIMIT_DEG = 90.0
+_GEOMETRY_LIMIT = 2.0
+_UNIFORM_VARIANCE = np.array([1.0, 2.0, 2.0, 2.0, 2.0])  # n·(JᵀJ)⁻¹ for evenly spread headings
+
+
+@dataclass(frozen=True)
+class Observation:
+    """One reading of a swing: compass heading, deviation, deflector reading.
+
+    ``deviation_deg`` or ``force`` may be missing (None) where not observed.
+    ``force`` is in the deflector's own scale units.
+    """
+
+    compass_deg: float
+    deviation_deg: float | None = None
+    force: float | None = None
+
+    def __post_init__(self) -> None:
+        for name in ("compass_deg", "deviation_deg", "force"):
+            value = getattr(self, name)
+            if value is not None and not math.isfinite(value):
+                raise InputError(name, f"must be a finite number, got {value!r}")
+        if not 0.0 <= self.compass_deg < 360.0:
+            raise InputError("compass", f"{self.compass_deg:g}° is outside 0–360")
+        if self.force is not None and self.force <= 0.0:
+            raise InputError("force", f"a deflector reading must be positive, got {self.force:g}")
+
+
+@dataclass(frozen=True)
+class Residual:
+    """How one observation sits against the fitted curve."""
+
+    compass_deg: float
+    observed_deg: float
+    fitted_deg: float
+    residual_deg: float
+    standardised: float
+    suspect: bool
+    force_ratio: float | None = None
+    fitted_force_ratio: float | None = None
+
+    @property
+    def force_residual(self) -> float | None:
+        if self.force_ratio is None or self.fitted_force_ratio is None:
+            return None
+        return self.force_ratio - self.fitted_force_ratio
+
+
+@dataclass(frozen=True)
+class SwingFit:
+    """The result of fitting a swing.
+
+    ``std_deg`` holds the standard error of each coefficient in degrees (None
+    when there is no redundancy); ``lambda_std`` that of λ.
+    """
+
+    coefficients: ExactCoefficients
+    std_deg: dict[str, float] | None
+    lam: float | None
+    lambda_std: float | None
+    sigma_deg: float | None
+    residuals: tuple[Residual, ...]
+    dof: int
+    classical: ApproximateCoefficients | None
+    warnings: tuple[str, ...] = field(default=())
+
+    @property
+    def model(self) -> DeviationModel:
+        return DeviationModel(self.coefficients)
+
+    @property
+    def harmonics(self) -> ApproximateCoefficients:
+        return self.model.harmonics()
+
+    @property
+    def suspects(self) -> tuple[Residual, ...]:
+        return tuple(r for r in self.residuals if r.suspect)
+
+
+def heading_gaps(headings_deg: Sequence[float] | np.ndarray) -> list[tuple[float, float]]:
+    """(from, to) of every gap between neighbouring headings wider than 90°."""
+    ordered = sorted({wrap360(float(h)) for h in np.asarray(headings_deg, dtype=float).ravel()})
+    if not ordered:
+        return []
+    following = [*ordered[1:], ordered[0] + 360.0]
+    return [
+        (start, wrap360(end))
+        for start, end in zip(ordered, following, strict=True)
+        if end - start > _GAP_LIMIT_DEG
+    ]
+
+
+def _linear_start(compass_rad: np.ndarray, delta_rad: np.ndarray) -> np.ndarray:
+    """𝔄…𝔈 from eq. (1), which is linear in them given (δ, ζ')."""
+    two = 2.0 * compass_rad + delta_rad
+    design = np.column_stack(
+        [np.cos(delta_rad), np.sin(compass_rad), np.cos(compass_rad), np.sin(two), np.cos(two)]
+    )
+    solution, _, rank, _ = np.linalg.lstsq(design, np.sin(delta_rad), rcond=None)
+    if rank < 5:
+        raise GeometryError(
+            "these headings cannot separate the five coefficients; observe on more "
+            "different headings, spread round the compass"
+        )
+    return solution
+
+
+def fit_swing(
+    observations: Sequence[Observation],
+    shore_force: float | None = None,
+    *,
+    deviation_sigma_deg: float = DEFAULT_DEVIATION_SIGMA_DEG,
+    force_sigma_rel: float = DEFAULT_FORCE_SIGMA_REL,
+    tolerance_deg: float = DEFAULT_TOLERANCE_DEG,
+) -> SwingFit:
+    """Fit the exact coefficients (and λ, with forces) to a swing.
+
+    At least five different compass headings with deviations are needed. λ is
+    fitted when ``shore_force`` is given and some observations carry forces.
+    """
+    if deviation_sigma_deg <= 0.0 or force_sigma_rel <= 0.0:
+        raise InputError("sigma", "a-priori errors must be positive")
+    used = [o for o in observations if o.deviation_deg is not None]
+    distinct = {round(o.compass_deg, 6) for o in used}
+    if len(distinct) < 5:
+        raise GeometryError(
+            f"fewer headings than unknowns: the five coefficients need deviations on at least "
+            f"five different compass headings, got {len(distinct)}"
+        )
+    compass = np.array([o.compass_deg for o in used])
+    observed = np.array([o.deviation_deg for o in used], dtype=float)
+    z = np.radians(compass)
+    delta_obs = np.radians(observed)
+    n = compass.size
+
+    with_force = shore_force is not None and any(o.force is not None for o in used)
+    if shore_force is not None and shore_force <= 0.0:
+        raise InputError("shore_force", f"must be a positive reading, got {shore_force:g}")
+    ratio = np.array(
+        [o.force / shore_force if with_force and o.force is not None else np.nan for o in used]
+    )
+    has_force = ~np.isnan(ratio)
+
+    x = _linear_start(z, delta_obs)
+    sigma_d = math.radians(deviation_sigma_deg)
+    lam = float(np.mean(ratio[has_force])) if with_force else None
+    params = np.append(x, lam) if with_force else x
+
+    def build(values: np.ndarray) -> tuple[np.ndarray, np.ndarray, DeviationModel]:
+        model = DeviationModel(ExactCoefficients.from_array(values[:5]))
+        jac = model.jacobian_by_compass(compass)
+        rows = [jac.d_deviation / sigma_d]
+        res = [(delta_obs - jac.deviation_rad) / sigma_d]
+        if with_force:
+            rows[0] = np.column_stack([rows[0], np.zeros(n)])
+            lam_value = values[5]
+            force_rows = np.column_stack([lam_value * jac.d_force, jac.force])[has_force]
+            rows.append(force_rows / force_sigma_rel)
+            res.append((ratio - lam_value * jac.force)[has_force] / force_sigma_rel)
+        return np.vstack(rows), np.concatenate(res), model
+
+    try:
+        for _ in range(30):
+            design, residual, model = build(params)
+            step, *_ = np.linalg.lstsq(design, residual, rcond=None)
+            params = params + step
+            if np.max(np.abs(step)) < 1e-12:
+                # Converged: the residuals at the new parameters, to second order in a
+                # step of 1e-12, without building the model once more.
+                residual = residual - design @ step
+                model = DeviationModel(ExactCoefficients.from_array(params[:5]))
+                break
+        else:
+            raise UnstableCompassError("the fit did not converge")
+    except UnstableCompassError:
+        raise UnstableCompassError(
+            "these observations fit no compass that could settle on every heading; "
+            "check the signs (easterly positive) and the headings"
+        ) from None
+
+    unknowns = params.size
+    dof = residual.size - unknowns
+    normal_inv = np.linalg.inv(design.T @ design)
+    chi2 = float(residual @ residual)
+    variance_factor = chi2 / dof if dof > 0 else None
+
+    coefficients = ExactCoefficients.from_array(params[:5])
+    std_deg = lambda_std = sigma_deg = None
+    if variance_factor is not None:
+        std = np.sqrt(np.diag(normal_inv) * variance_factor)
+        std_deg = dict(zip(COEFFICIENT_NAMES, (std[:5] * DEG_PER_RAD).tolist(), strict=True))
+        lambda_std = float(std[5]) if with_force else None
+        sigma_deg = deviation_sigma_deg * math.sqrt(variance_factor)
+
+    # Standardised residuals of the deviations (the first n rows).
+    leverage = np.einsum("ij,jk,ik->i", design, normal_inv, design)[:n]
+    spare = np.clip(1.0 - leverage, 0.0, None)
+    raw = residual[:n]  # in units of the a-priori sigma
+    if dof >= 2:
+        leave_one_out = (chi2 - np.divide(raw**2, spare, out=np.zeros(n), where=spare > 1e-12)) / (
+            dof - 1
+        )
+        sigma_units = np.sqrt(np.maximum(leave_one_out, 1.0))
+    else:
+        sigma_units = np.ones(n)
+    score = np.divide(raw, sigma_units * np.sqrt(spare), out=np.zeros(n), where=spare > 1e-12)
+    fitted_deg = observed - raw * deviation_sigma_deg
+    fitted_force = None
+    if with_force:
+        fitted_force = params[5] * model.deviation_by_compass(compass)[1]
+    residuals = tuple(
+        Residual(
+            compass_deg=float(compass[i]),
+            observed_deg=float(observed[i]),
+            fitted_deg=float(fitted_deg[i]),
+            residual_deg=float(raw[i] * deviation_sigma_deg),
+            standardised=float(score[i]),
+            suspect=bool(abs(score[i]) > _OUTLIER_LIMIT),
+            force_ratio=float(ratio[i]) if has_force[i] else None,
+            fitted_force_ratio=float(fitted_force[i])
+            if fitted_force is not None and has_force[i]
+            else None,
+        )
+        for i in range(n)
+    )
+
+    warnings = _warnings(
+        compass,
+        design[:n, :5] * sigma_d,
+        dof,
+        residuals,
+        model,
+        tolerance_deg,
+        deviation_sigma_deg,
+        with_force,
+        int(has_force.sum()),
+    )
+    return SwingFit(
+        coefficients=coefficients,
+        std_deg=std_deg,
+        lam=float(params[5]) if with_force else None,
+        lambda_std=lambda_std,
+        sigma_deg=sigma_deg,
+        residuals=residuals,
+        dof=dof,
+        classical=_classical(compass, observed),
+        warnings=tuple(warnings),
+    )
+
+
+def _classical(compass: np.ndarray, observed: np.ndarray) -> ApproximateCoefficients | None:
+    """The classical eight-heading coefficients, if all eight headings were observed.
+
+    A reading within 0.5° of a heading counts for it; several are averaged.
+    """
+    offset = np.abs(
+        (compass[None, :] - np.asarray(EIGHT_HEADINGS)[:, None] + 180.0) % 360.0 - 180.0
+    )
+    near = offset <= 0.5
+    counts = near.sum(axis=1)
+    if np.any(counts == 0):
+        return None
+    return classical_eight((near @ observed) / counts)
+
+
+def _warnings(
+    compass: np.ndarray,
+    deviation_jacobian: np.ndarray,
+    dof: int,
+    residuals: Sequence[Residual],
+    model: DeviationModel,
+    tolerance_deg: float,
+    deviation_sigma_deg: float,
+    with_force: bool,
+    force_count: int,
+) -> list[str]:
+    warnings: list[str] = []
+    for start, end in heading_gaps(compass):
+        warnings.append(
+            f"no observations between {format_heading(start, 0)} and {format_heading(end, 0)}: "
+            "the curve there is not checked by any reading"
+        )
+    n = compass.size
+    spread = n * np.diag(np.linalg.inv(deviation_jacobian.T @ deviation_jacobian))
+    factor = np.sqrt(spread / _UNIFORM_VARIANCE)
+    worst = int(np.argmax(factor))
+    if factor[worst] > _GEOMETRY_LIMIT:
+        warnings.append(
+            f"poor geometry: coefficient {COEFFICIENT_NAMES[worst]} is determined "
+            f"{factor[worst]:.1f} times worse than from {n} evenly spread headings"
+        )
+    if dof == 0:
+        warnings.append(
+            "no redundancy: the readings determine the coefficients exactly and cannot be "
+            "checked against each other; observe on more headings"
+        )
+    elif dof < 2:
+        warnings.append(
+            f"little redundancy: suspect readings are judged against the assumed "
+            f"±{deviation_sigma_deg:g}° only"
+        )
+    for r in residuals:
+        if r.suspect:
+            warnings.append(
+                f"suspect reading on {format_heading(r.compass_deg)}: observed "
+                f"{r.observed_deg:+.1f}°, the curve through the others gives {r.fitted_deg:+.1f}° "
+                f"({abs(r.standardised):.1f}σ); check it or observe again"
+            )
+    largest, where = model.max_deviation()
+    if abs(largest) > tolerance_deg:
+        warnings.append(
+            f"residual deviation reaches {largest:+.1f}° near compass heading "
+            f"{format_heading(where, 0)}, beyond the {tolerance_deg:g}° tolerance"
+        )
+    if with_force and force_count < 4:
+        warnings.append(f"λ rests on deflector readings on only {force_count} heading(s)")
+    return warnings

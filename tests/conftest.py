@@ -1,0 +1,24 @@
+"""Test set-up shared by every test.
+
+Qt runs offscreen unless a display is asked for with COMPASS_TEST_DISPLAY=1
+(a run with no display would otherwise abort). Tests that use a Qt
+application are marked ``gui`` automatically, so ``pytest -m "not gui"``
+runs the core alone.
+"""
+
+from __future__ import annotations
+
+import os
+
+import pytest
+
+if os.environ.get("COMPASS_TEST_DISPLAY") != "1":
+    os.environ["QT_QPA_PLATFORM"] = "offscreen"
+
+_GUI_FIXTURES = {"qtbot", "qapp", "qtmodeltester"}
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    for item in items:
+        if _GUI_FIXTURES & set(getattr(item, "fixturenames", ())):
+            item.add_marker(pytest.mark.gui)
