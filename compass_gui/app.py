@@ -1,13 +1,140 @@
-"""compass-gui: the desktop application's entry point."""
+"""compass-gui: the desktop application's entry point.
+
+``compass-gui [--data-dir PATH] [--check]``. With ``--check`` the full
+application starts on its data folder, and as soon as the main window has
+been shown and painted it prints the start-up time and exits 0 (non-zero
+with the reason if anything failed).
+"""
 
 from __future__ import annotations
 
-import sys
+import time
+
+_STARTED = time.perf_counter()  # before any heavy import
+
+import argparse  # noqa: E402
+import os  # noqa: E402
+import sys  # noqa: E402
+from collections.abc import Sequence  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+APP_NAME = "compass-gui"
+ORGANISATION = "compass_gui"
 
 
-def main() -> int:
-    print("compass-gui: the application window is not built yet; use compass-cli", file=sys.stderr)
-    return 1
+def _process_age() -> float:
+    """Seconds since this process started (from /proc where it exists)."""
+    try:
+        with open("/proc/self/stat", encoding="ascii") as stat:
+            start_ticks = int(stat.read().rsplit(")", 1)[1].split()[19])
+        with open("/proc/uptime", encoding="ascii") as uptime:
+            up = float(uptime.read().split()[0])
+        return max(up - start_ticks / os.sysconf("SC_CLK_TCK"), time.perf_counter() - _STARTED)
+    except (OSError, ValueError, IndexError):
+        return time.perf_counter() - _STARTED
+
+
+def _parse(argv: Sequence[str] | None) -> argparse.Namespace:
+    parser = argparse.ArgumentParser(
+        prog=APP_NAME, description="Magnetic compass deviation: the compass log, cards and wizards."
+    )
+    parser.add_argument(
+        "--data-dir",
+        type=Path,
+        help="folder of the compass log (default: the platform's data folder)",
+    )
+    parser.add_argument(
+        "--check",
+        action="store_true",
+        help="start, wait until the window is painted, print the start-up time, exit",
+    )
+    return parser.parse_args(argv)
+
+
+def _headless() -> bool:
+    return sys.platform.startswith("linux") and not (
+        os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")
+    )
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = _parse(argv)
+    if _headless() and "QT_QPA_PLATFORM" not in os.environ:
+        if not args.check:
+            print(
+                f"{APP_NAME}: no display (DISPLAY is not set); run it on a desktop, or use compass-cli",
+                file=sys.stderr,
+            )
+            return 2
+        os.environ["QT_QPA_PLATFORM"] = "offscreen"
+
+    from PySide6.QtCore import QEvent, QObject, QStandardPaths, QTimer
+    from PySide6.QtWidgets import QApplication, QMessageBox
+
+    app = QApplication.instance() or QApplication([sys.argv[0]])
+    app.setOrganizationName(ORGANISATION)
+    app.setApplicationName(APP_NAME)
+    app.setStyle("Fusion")
+
+    folder = args.data_dir or Path(
+        QStandardPaths.writableLocation(QStandardPaths.StandardLocation.AppDataLocation)
+    )
+    try:
+        window = build_window(folder)
+    except Exception as error:  # the reason, in words, instead of a traceback
+        message = f"{APP_NAME}: cannot open the compass log in {folder}: {error}"
+        print(message, file=sys.stderr)
+        if not args.check:
+            QMessageBox.critical(None, "Compass deviation", message)
+        return 1
+
+    if args.check:
+
+        class PaintWatch(QObject):
+            def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802 - Qt's name
+                if event.type() == QEvent.Type.Paint and not getattr(self, "seen", False):
+                    self.seen = True
+                    QTimer.singleShot(0, finish)
+                return False
+
+        def finish() -> None:
+            print(f"{APP_NAME}: main window painted in {_process_age():.2f} s")
+            window.close()
+            app.quit()
+
+        watch = PaintWatch()
+        window.installEventFilter(watch)
+        QTimer.singleShot(
+            20000,
+            lambda: (
+                print(f"{APP_NAME}: the window was not painted within 20 s", file=sys.stderr),
+                app.exit(1),
+            ),
+        )
+    window.show()
+    code = app.exec()
+    window.workspace.log.close()
+    return code
+
+
+def build_window(folder: Path):  # type: ignore[no-untyped-def]
+    """Open the log (seeding the demonstration on a new one) and build the main window."""
+    from compass_gui.store import CompassLog
+    from compass_gui.store.settings import PALETTE
+    from compass_gui.survey.demo import seed_demo
+    from compass_gui.survey.workspace import Workspace
+    from compass_gui.ui.main_window import MainWindow
+    from compass_gui.ui.palettes import PaletteManager
+
+    log = CompassLog.open(folder)
+    try:
+        if log.created:
+            seed_demo(log)
+        palettes = PaletteManager(log.setting(PALETTE))
+        return MainWindow(Workspace(log), palettes)
+    except Exception:
+        log.close()
+        raise
 
 
 if __name__ == "__main__":

@@ -16,6 +16,7 @@ checks both by drawing the instrument errors and solving eq. (8) per trial.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, fields
 
 import numpy as np
@@ -135,6 +136,7 @@ def monte_carlo_update_errors(
     *,
     coefficients: ExactCoefficients | None = None,
     rng: np.random.Generator | None = None,
+    progress: Callable[[float], None] | None = None,
 ) -> UpdateErrors:
     """m_B, m_C by simulation: the exact eq. (8) solved with perturbed readings.
 
@@ -142,7 +144,8 @@ def monte_carlo_update_errors(
     heading the true deviation and deflector ratio come from the exact model,
     then δ, H_k, H and λ are perturbed by their errors. The result is the RMS
     error of the recovered B and C. The same draws serve every heading
-    (common random numbers), so the curve is smooth and cheap.
+    (common random numbers), so the curve is smooth and cheap. ``progress``,
+    if given, is called with the fraction done after each block of trials.
     """
     if isinstance(trials, bool) or not isinstance(trials, int) or trials < 2:
         raise InputError(
@@ -181,6 +184,8 @@ def monte_carlo_update_errors(
             sum_b[k] += float(miss_b @ miss_b)
             sum_c[k] += float(miss_c @ miss_c)
         done += count
+        if progress is not None:
+            progress(done / trials)
     return UpdateErrors(
         compass, np.sqrt(sum_b / trials) * DEG_PER_RAD, np.sqrt(sum_c / trials) * DEG_PER_RAD
     )

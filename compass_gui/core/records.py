@@ -1,0 +1,288 @@
+"""What the compass log holds: vessels, compasses, cards, surveys, observations.
+
+Frozen value objects; the store turns them into rows and back, the documents
+module into JSON and back, and the views show them. ``id`` is None until the
+log has stored the record.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import re
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+from compass_gui.core.coefficients import ExactCoefficients
+from compass_gui.core.errors import InputError
+
+__all__ = [
+    "CARD_KINDS",
+    "COMPASS_POSITIONS",
+    "Card",
+    "Compass",
+    "Correctors",
+    "LogObservation",
+    "MagnetSet",
+    "Survey",
+    "UpdateRecord",
+    "Vessel",
+    "check_imo",
+]
+
+CompassPosition = Literal["standard", "steering", "spare"]
+COMPASS_POSITIONS: tuple[CompassPosition, ...] = ("standard", "steering", "spare")
+CardKind = Literal["full", "update", "lambda", "imported"]
+CARD_KINDS: tuple[CardKind, ...] = ("full", "update", "lambda", "imported")
+SurveyKind = Literal["full", "lambda", "update"]
+SurveyStatus = Literal["open", "finished", "abandoned"]
+
+
+def check_imo(imo: str) -> str:
+    """Validate an IMO ship number (7 digits, the last a check digit); '' is allowed.
+
+    The check digit is Σ dᵢ·(8 − i) for the first six digits, mod 10.
+
+    >>> check_imo("IMO 9074729")
+    '9074729'
+    """
+    text = re.sub(r"^\s*IMO\s*", "", imo.strip(), flags=re.IGNORECASE)
+    if not text:
+        return ""
+    if not re.fullmatch(r"\d{7}", text):
+        raise InputError("IMO number", f"{imo!r} is not seven digits, like 9074729")
+    total = sum(
+        int(digit) * weight for digit, weight in zip(text[:6], range(7, 1, -1), strict=True)
+    )
+    if total % 10 != int(text[6]):
+        raise InputError("IMO number", f"{text} fails its check digit; check the number")
+    return text
+
+
+@dataclass(frozen=True)
+class Vessel:
+    """A ship: its name, IMO number and call sign."""
+
+    name: str
+    imo: str = ""
+    call_sign: str = ""
+    demo: bool = False
+    id: int | None = None
+
+    def __post_init__(self) -> None:
+        if not self.name.strip():
+            raise InputError("vessel name", "a vessel needs a name")
+
+
+@dataclass(frozen=True)
+class Compass:
+    """A magnetic compass aboard: where it stands and what it is."""
+
+    vessel_id: int | None
+    position: CompassPosition = "standard"
+    maker: str = ""
+    model: str = ""
+    serial: str = ""
+    id: int | None = None
+
+    def __post_init__(self) -> None:
+        if self.position not in COMPASS_POSITIONS:
+            raise InputError("compass position", f"must be one of {', '.join(COMPASS_POSITIONS)}")
+
+    @property
+    def label(self) -> str:
+        """``Standard compass, S/N 1234`` — as a navigator names it."""
+        name = f"{self.position.capitalize()} compass"
+        return f"{name}, S/N {self.serial}" if self.serial else name
+
+
+@dataclass(frozen=True)
+class MagnetSet:
+    """Corrector magnets of one kind: how many, their size, where, which way the red ends point."""
+
+    count: int = 0
+    size: str = ""
+    position: str = ""
+    red_end: str = ""
+
+    def as_dict(self) -> dict[str, Any]:
+        return {
+            "count": self.count,
+            "size": self.size,
+            "position": self.position,
+            "red_end": self.red_end,
+        }
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> MagnetSet:
+        return cls(
+            int(data.get("count", 0) or 0),
+            str(data.get("size", "")),
+            str(data.get("position", "")),
+            str(data.get("red_end", "")),
+        )
+
+    def describe(self) -> str:
+        if self.count == 0:
+            return "none"
+        parts = [f"{self.count} × {self.size}".strip(" ×") if self.size else f"{self.count}"]
+        if self.position:
+            parts.append(self.position)
+        if self.red_end:
+            parts.append(f"red end {self.red_end}")
+        return ", ".join(parts)
+
+
+@dataclass(frozen=True)
+class Correctors:
+    """Every corrector's position, as the card must record it."""
+
+    b_magnets: MagnetSet = field(default_factory=MagnetSet)  # fore-and-aft
+    c_magnets: MagnetSet = field(default_factory=MagnetSet)  # athwartship
+    spheres: str = ""  # size and distance, e.g. "2 × 7 in, 30 cm from the card"
+    flinders_bar: str = ""  # length, e.g. "15 cm, forward"
+    heeling_magnet: str = ""  # e.g. "1, red end up, 24 cm below the card"
+    note: str = ""
+
+    def as_dict(self) -> dict[str, Any]:
+        return {
+            "b_magnets": self.b_magnets.as_dict(),
+            "c_magnets": self.c_magnets.as_dict(),
+            "spheres": self.spheres,
+            "flinders_bar": self.flinders_bar,
+            "heeling_magnet": self.heeling_magnet,
+            "note": self.note,
+        }
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any] | None) -> Correctors:
+        data = data or {}
+        return cls(
+            MagnetSet.from_dict(data.get("b_magnets") or {}),
+            MagnetSet.from_dict(data.get("c_magnets") or {}),
+            str(data.get("spheres", "")),
+            str(data.get("flinders_bar", "")),
+            str(data.get("heeling_magnet", "")),
+            str(data.get("note", "")),
+        )
+
+
+@dataclass(frozen=True)
+class UpdateRecord:
+    """What a single-heading update found and did (angles in degrees)."""
+
+    compass_deg: float
+    deviation_deg: float
+    force: float
+    shore_force: float
+    found_B_deg: float
+    found_C_deg: float
+    delta_B_deg: float
+    delta_C_deg: float
+    adjusted: bool  # the correctors were moved by ΔB, ΔC
+    source: str = "direct"
+    check_compass_deg: float | None = None
+    check_deviation_deg: float | None = None
+
+    def as_dict(self) -> dict[str, Any]:
+        return {
+            "compass": self.compass_deg,
+            "deviation": self.deviation_deg,
+            "force": self.force,
+            "shore_force": self.shore_force,
+            "found": {"B": self.found_B_deg, "C": self.found_C_deg},
+            "delta": {"B": self.delta_B_deg, "C": self.delta_C_deg},
+            "adjusted": self.adjusted,
+            "source": self.source,
+            "check": None
+            if self.check_compass_deg is None
+            else {"compass": self.check_compass_deg, "deviation": self.check_deviation_deg},
+        }
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> UpdateRecord:
+        check = data.get("check") or {}
+        return cls(
+            float(data["compass"]),
+            float(data["deviation"]),
+            float(data["force"]),
+            float(data["shore_force"]),
+            float(data["found"]["B"]),
+            float(data["found"]["C"]),
+            float(data["delta"]["B"]),
+            float(data["delta"]["C"]),
+            bool(data["adjusted"]),
+            str(data.get("source", "direct")),
+            None if check.get("compass") is None else float(check["compass"]),
+            None if check.get("deviation") is None else float(check["deviation"]),
+        )
+
+
+@dataclass(frozen=True)
+class Card:
+    """A deviation card: one per compensation or update, never overwritten."""
+
+    compass_id: int | None
+    issued: dt.date
+    kind: CardKind
+    coefficients: ExactCoefficients
+    lam: float | None = None
+    correctors: Correctors = field(default_factory=Correctors)
+    observer: str = ""
+    place: str = ""
+    valid_until: dt.date | None = None
+    notes: str = ""
+    previous_id: int | None = None
+    survey_id: int | None = None
+    update: UpdateRecord | None = None
+    id: int | None = None
+
+    def __post_init__(self) -> None:
+        if self.kind not in CARD_KINDS:
+            raise InputError("card kind", f"must be one of {', '.join(CARD_KINDS)}")
+        if self.lam is not None and not 0.0 < self.lam <= 2.0:
+            raise InputError("lambda", f"λ = {self.lam:g} is not a shielding coefficient")
+
+    def age_days(self, today: dt.date) -> int:
+        return (today - self.issued).days
+
+
+@dataclass(frozen=True)
+class Survey:
+    """A survey of one compass: the procedure, when, by whom, and the wizard's state."""
+
+    compass_id: int | None
+    kind: SurveyKind
+    started: dt.datetime
+    status: SurveyStatus = "open"
+    place: str = ""
+    observer: str = ""
+    state: dict[str, Any] = field(default_factory=dict)
+    finished: dt.datetime | None = None
+    id: int | None = None
+
+
+@dataclass(frozen=True)
+class LogObservation:
+    """One observation as entered during a survey.
+
+    ``phase`` says where in the procedure it was taken (``"airy"``,
+    ``"residual"``, ``"shore"``, ``"ship"``, ``"update"``, ``"check"``);
+    ``inputs`` keeps what was typed and the reduction's inputs; ``forces``
+    the deflector's readings (several are averaged).
+    """
+
+    survey_id: int | None
+    phase: str
+    entered: dt.datetime
+    compass_deg: float | None = None
+    deviation_deg: float | None = None
+    source: str = "direct"
+    inputs: dict[str, Any] = field(default_factory=dict)
+    forces: tuple[float, ...] = ()
+    note: str = ""
+    id: int | None = None
+
+    @property
+    def force(self) -> float | None:
+        """The mean of the deflector readings, or None."""
+        return sum(self.forces) / len(self.forces) if self.forces else None

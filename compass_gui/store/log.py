@@ -1,0 +1,632 @@
+"""The compass log: vessels, compasses, cards and surveys in SQLite.
+
+* WAL journal with ``synchronous=FULL``: every write is committed and on disk
+  when the call returns, so an observation survives a crash or a power cut
+  the moment it has been entered.
+* Cards are never overwritten: a new card supersedes the old one, both stay.
+  Observations are never deleted by the program: a wrong one is withdrawn.
+* One program per log: :class:`LogLock` refuses a second one.
+
+The log speaks in the value objects of :mod:`compass_gui.core.records`;
+no row leaves this module.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import json
+import sqlite3
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any, TypeVar
+
+from compass_gui.core.coefficients import ExactCoefficients
+from compass_gui.core.documents import (
+    CardDocument,
+    SurveyDocument,
+    card_to_document,
+    survey_to_document,
+)
+from compass_gui.core.records import (
+    Card,
+    Compass,
+    Correctors,
+    LogObservation,
+    Survey,
+    UpdateRecord,
+    Vessel,
+)
+from compass_gui.core.swing import Observation
+from compass_gui.store.lock import LogLock
+from compass_gui.store.schema import migrate
+from compass_gui.store.settings import Setting
+
+__all__ = ["DATABASE_NAME", "CompassLog", "HasRecordsError", "RecordCount", "RecordNotFoundError"]
+
+DATABASE_NAME = "compass-log.sqlite3"
+LOCK_NAME = "compass-log.lock"
+T = TypeVar("T", int, float, str)
+
+
+class RecordNotFoundError(LookupError):
+    """No such vessel, compass, card or survey in the log."""
+
+
+class HasRecordsError(RuntimeError):
+    """Deleting would take cards or surveys with it, and that was not confirmed."""
+
+    def __init__(self, what: str, count: RecordCount) -> None:
+        self.count = count
+        super().__init__(f"{what} has {count.describe()}; deleting it would delete them too")
+
+
+@dataclass(frozen=True)
+class RecordCount:
+    """What hangs on a vessel or a compass."""
+
+    compasses: int = 0
+    cards: int = 0
+    surveys: int = 0
+    observations: int = 0
+
+    @property
+    def has_records(self) -> bool:
+        return bool(self.cards or self.surveys)
+
+    def describe(self) -> str:
+        parts = []
+        for count, one, many in (
+            (self.compasses, "compass", "compasses"),
+            (self.cards, "card", "cards"),
+            (self.surveys, "survey", "surveys"),
+            (self.observations, "observation", "observations"),
+        ):
+            if count:
+                parts.append(f"{count} {one if count == 1 else many}")
+        return ", ".join(parts) if parts else "nothing recorded"
+
+
+def _now() -> str:
+    return dt.datetime.now().isoformat(timespec="seconds")
+
+
+class CompassLog:
+    """An open compass log. Use :meth:`open`; close it when done (or use ``with``)."""
+
+    def __init__(
+        self, connection: sqlite3.Connection, folder: Path, lock: LogLock | None, created: bool
+    ) -> None:
+        self._db = connection
+        self.folder = folder
+        self._lock = lock
+        self.created = created  # True if this open made a new, empty log
+
+    # --- opening and closing ---------------------------------------------------
+
+    @classmethod
+    def open(cls, folder: Path | str, *, lock: bool = True) -> CompassLog:
+        """Open (or create) the log in ``folder``; LogLockedError if another program has it."""
+        folder = Path(folder)
+        folder.mkdir(parents=True, exist_ok=True)
+        held = None
+        if lock:
+            held = LogLock(folder / LOCK_NAME)
+            held.acquire()
+        path = folder / DATABASE_NAME
+        created = not path.exists()
+        try:
+            connection = sqlite3.connect(
+                path, isolation_level=None, check_same_thread=True, timeout=10.0
+            )
+            connection.execute("PRAGMA foreign_keys = ON")
+            connection.execute("PRAGMA journal_mode = WAL")
+            connection.execute("PRAGMA synchronous = FULL")
+            migrate(connection)
+        except Exception:
+            if held:
+                held.release()
+            raise
+        return cls(connection, folder, held, created)
+
+    def close(self) -> None:
+        self._db.close()
+        if self._lock:
+            self._lock.release()
+            self._lock = None
+
+    def __enter__(self) -> CompassLog:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    @contextmanager
+    def transaction(self) -> Iterator[sqlite3.Connection]:
+        """All or nothing: the writes inside commit together or not at all."""
+        if self._db.in_transaction:
+            yield self._db  # nested: the outer transaction decides
+            return
+        self._db.execute("BEGIN IMMEDIATE")
+        try:
+            yield self._db
+        except BaseException:
+            self._db.execute("ROLLBACK")
+            raise
+        self._db.execute("COMMIT")
+
+    def _one(self, sql: str, args: Sequence[Any], what: str) -> sqlite3.Row:
+        cursor = self._db.execute(sql, args)
+        cursor.row_factory = sqlite3.Row
+        row = cursor.fetchone()
+        if row is None:
+            raise RecordNotFoundError(f"{what} is not in the compass log")
+        return row
+
+    def _all(self, sql: str, args: Sequence[Any] = ()) -> list[sqlite3.Row]:
+        cursor = self._db.execute(sql, args)
+        cursor.row_factory = sqlite3.Row
+        return cursor.fetchall()
+
+    # --- vessels -----------------------------------------------------------------
+
+    @staticmethod
+    def _vessel(row: sqlite3.Row) -> Vessel:
+        return Vessel(row["name"], row["imo"], row["call_sign"], bool(row["demo"]), row["id"])
+
+    def vessels(self) -> list[Vessel]:
+        return [
+            self._vessel(r)
+            for r in self._all("SELECT * FROM vessel ORDER BY demo, name COLLATE NOCASE, id")
+        ]
+
+    def vessel(self, vessel_id: int) -> Vessel:
+        return self._vessel(
+            self._one("SELECT * FROM vessel WHERE id = ?", (vessel_id,), f"vessel {vessel_id}")
+        )
+
+    def add_vessel(self, vessel: Vessel) -> Vessel:
+        cursor = self._db.execute(
+            "INSERT INTO vessel (name, imo, call_sign, demo, created) VALUES (?, ?, ?, ?, ?)",
+            (vessel.name.strip(), vessel.imo, vessel.call_sign.strip(), int(vessel.demo), _now()),
+        )
+        return replace(vessel, name=vessel.name.strip(), id=cursor.lastrowid)
+
+    def update_vessel(self, vessel: Vessel) -> Vessel:
+        self.vessel(self._id(vessel.id, "vessel"))
+        self._db.execute(
+            "UPDATE vessel SET name = ?, imo = ?, call_sign = ? WHERE id = ?",
+            (vessel.name.strip(), vessel.imo, vessel.call_sign.strip(), vessel.id),
+        )
+        return self.vessel(vessel.id)  # type: ignore[arg-type]
+
+    def vessel_records(self, vessel_id: int) -> RecordCount:
+        (compasses,) = self._db.execute(
+            "SELECT count(*) FROM compass WHERE vessel_id = ?", (vessel_id,)
+        ).fetchone()
+        totals = [self.compass_records(c.id) for c in self.compasses(vessel_id)]  # type: ignore[arg-type]
+        return RecordCount(
+            compasses,
+            sum(t.cards for t in totals),
+            sum(t.surveys for t in totals),
+            sum(t.observations for t in totals),
+        )
+
+    def delete_vessel(self, vessel_id: int, *, with_records: bool = False) -> None:
+        """Delete a vessel; with cards or surveys only if ``with_records`` confirms it."""
+        vessel = self.vessel(vessel_id)
+        count = self.vessel_records(vessel_id)
+        if count.has_records and not with_records:
+            raise HasRecordsError(f"vessel {vessel.name}", count)
+        with self.transaction():
+            self._db.execute("DELETE FROM vessel WHERE id = ?", (vessel_id,))
+
+    # --- compasses -----------------------------------------------------------------
+
+    @staticmethod
+    def _compass(row: sqlite3.Row) -> Compass:
+        return Compass(
+            row["vessel_id"], row["position"], row["maker"], row["model"], row["serial"], row["id"]
+        )
+
+    def compasses(self, vessel_id: int) -> list[Compass]:
+        order = "CASE position WHEN 'standard' THEN 0 WHEN 'steering' THEN 1 ELSE 2 END, serial, id"
+        return [
+            self._compass(r)
+            for r in self._all(
+                f"SELECT * FROM compass WHERE vessel_id = ? ORDER BY {order}", (vessel_id,)
+            )
+        ]
+
+    def compass(self, compass_id: int) -> Compass:
+        return self._compass(
+            self._one("SELECT * FROM compass WHERE id = ?", (compass_id,), f"compass {compass_id}")
+        )
+
+    def add_compass(self, compass: Compass) -> Compass:
+        self.vessel(self._id(compass.vessel_id, "vessel"))
+        cursor = self._db.execute(
+            "INSERT INTO compass (vessel_id, position, maker, model, serial, created) VALUES (?, ?, ?, ?, ?, ?)",
+            (
+                compass.vessel_id,
+                compass.position,
+                compass.maker.strip(),
+                compass.model.strip(),
+                compass.serial.strip(),
+                _now(),
+            ),
+        )
+        return self.compass(cursor.lastrowid)  # type: ignore[arg-type]
+
+    def update_compass(self, compass: Compass) -> Compass:
+        self.compass(self._id(compass.id, "compass"))
+        self._db.execute(
+            "UPDATE compass SET position = ?, maker = ?, model = ?, serial = ? WHERE id = ?",
+            (
+                compass.position,
+                compass.maker.strip(),
+                compass.model.strip(),
+                compass.serial.strip(),
+                compass.id,
+            ),
+        )
+        return self.compass(compass.id)  # type: ignore[arg-type]
+
+    def compass_records(self, compass_id: int) -> RecordCount:
+        (cards,) = self._db.execute(
+            "SELECT count(*) FROM card WHERE compass_id = ?", (compass_id,)
+        ).fetchone()
+        (surveys,) = self._db.execute(
+            "SELECT count(*) FROM survey WHERE compass_id = ?", (compass_id,)
+        ).fetchone()
+        (observations,) = self._db.execute(
+            "SELECT count(*) FROM observation JOIN survey ON survey.id = observation.survey_id WHERE survey.compass_id = ?",
+            (compass_id,),
+        ).fetchone()
+        return RecordCount(0, cards, surveys, observations)
+
+    def delete_compass(self, compass_id: int, *, with_records: bool = False) -> None:
+        """Delete a compass; with cards or surveys only if ``with_records`` confirms it."""
+        compass = self.compass(compass_id)
+        count = self.compass_records(compass_id)
+        if count.has_records and not with_records:
+            raise HasRecordsError(compass.label, count)
+        with self.transaction():
+            self._db.execute("DELETE FROM compass WHERE id = ?", (compass_id,))
+
+    # --- cards -------------------------------------------------------------------
+
+    @staticmethod
+    def _card(row: sqlite3.Row) -> Card:
+        update = json.loads(row["update_record"]) if row["update_record"] else None
+        return Card(
+            compass_id=row["compass_id"],
+            issued=dt.date.fromisoformat(row["issued"]),
+            kind=row["kind"],
+            coefficients=ExactCoefficients(
+                row["coef_a"], row["coef_b"], row["coef_c"], row["coef_d"], row["coef_e"]
+            ),
+            lam=row["lambda"],
+            correctors=Correctors.from_dict(json.loads(row["correctors"])),
+            observer=row["observer"],
+            place=row["place"],
+            valid_until=dt.date.fromisoformat(row["valid_until"]) if row["valid_until"] else None,
+            notes=row["notes"],
+            previous_id=row["previous_id"],
+            survey_id=row["survey_id"],
+            update=UpdateRecord.from_dict(update) if update else None,
+            id=row["id"],
+        )
+
+    def cards(self, compass_id: int) -> list[Card]:
+        """Every card of a compass, oldest first."""
+        return [
+            self._card(r)
+            for r in self._all(
+                "SELECT * FROM card WHERE compass_id = ? ORDER BY issued, id", (compass_id,)
+            )
+        ]
+
+    def card(self, card_id: int) -> Card:
+        return self._card(
+            self._one("SELECT * FROM card WHERE id = ?", (card_id,), f"card {card_id}")
+        )
+
+    def current_card(self, compass_id: int) -> Card | None:
+        """The card in force: the newest by date of issue (then by entry)."""
+        rows = self._all(
+            "SELECT * FROM card WHERE compass_id = ? ORDER BY issued DESC, id DESC LIMIT 1",
+            (compass_id,),
+        )
+        return self._card(rows[0]) if rows else None
+
+    def add_card(self, card: Card) -> Card:
+        """Store a new card; it supersedes the compass's current one, which stays."""
+        self.compass(self._id(card.compass_id, "compass"))
+        c = card.coefficients
+        cursor = self._db.execute(
+            """INSERT INTO card (compass_id, survey_id, previous_id, kind, issued, valid_until, observer, place,
+                   coef_a, coef_b, coef_c, coef_d, coef_e, lambda, correctors, update_record, notes, created)
+               VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)""",
+            (
+                card.compass_id,
+                card.survey_id,
+                card.previous_id,
+                card.kind,
+                card.issued.isoformat(),
+                card.valid_until.isoformat() if card.valid_until else None,
+                card.observer,
+                card.place,
+                c.A,
+                c.B,
+                c.C,
+                c.D,
+                c.E,
+                card.lam,
+                json.dumps(card.correctors.as_dict()),
+                json.dumps(card.update.as_dict()) if card.update else None,
+                card.notes,
+                _now(),
+            ),
+        )
+        return self.card(cursor.lastrowid)  # type: ignore[arg-type]
+
+    def card_observations(self, card: Card) -> list[Observation]:
+        """The residual swing the card was made from (for the plot), if any."""
+        if card.survey_id is None:
+            return []
+        survey = self.survey(card.survey_id)
+        phase = {"full": "residual", "lambda": "ship", "update": "update"}[survey.kind]
+        return [
+            Observation(o.compass_deg, o.deviation_deg, o.force)
+            for o in self.observations(card.survey_id)
+            if o.phase == phase and o.compass_deg is not None
+        ]
+
+    # --- surveys and observations ---------------------------------------------------
+
+    @staticmethod
+    def _survey(row: sqlite3.Row) -> Survey:
+        return Survey(
+            compass_id=row["compass_id"],
+            kind=row["kind"],
+            started=dt.datetime.fromisoformat(row["started"]),
+            status=row["status"],
+            place=row["place"],
+            observer=row["observer"],
+            state=json.loads(row["state"]),
+            finished=dt.datetime.fromisoformat(row["finished"]) if row["finished"] else None,
+            id=row["id"],
+        )
+
+    def surveys(self, compass_id: int) -> list[Survey]:
+        return [
+            self._survey(r)
+            for r in self._all(
+                "SELECT * FROM survey WHERE compass_id = ? ORDER BY started, id", (compass_id,)
+            )
+        ]
+
+    def open_surveys(self, compass_id: int | None = None, kind: str | None = None) -> list[Survey]:
+        """Surveys left open (to resume), newest first."""
+        sql = "SELECT * FROM survey WHERE status = 'open'"
+        args: list[Any] = []
+        if compass_id is not None:
+            sql += " AND compass_id = ?"
+            args.append(compass_id)
+        if kind is not None:
+            sql += " AND kind = ?"
+            args.append(kind)
+        return [self._survey(r) for r in self._all(sql + " ORDER BY started DESC, id DESC", args)]
+
+    def survey(self, survey_id: int) -> Survey:
+        return self._survey(
+            self._one("SELECT * FROM survey WHERE id = ?", (survey_id,), f"survey {survey_id}")
+        )
+
+    def add_survey(self, survey: Survey) -> Survey:
+        self.compass(self._id(survey.compass_id, "compass"))
+        cursor = self._db.execute(
+            "INSERT INTO survey (compass_id, kind, status, started, finished, place, observer, state) VALUES (?, ?, ?, ?, ?, ?, ?, ?)",
+            (
+                survey.compass_id,
+                survey.kind,
+                survey.status,
+                survey.started.isoformat(timespec="seconds"),
+                survey.finished.isoformat(timespec="seconds") if survey.finished else None,
+                survey.place,
+                survey.observer,
+                json.dumps(survey.state),
+            ),
+        )
+        return self.survey(cursor.lastrowid)  # type: ignore[arg-type]
+
+    def save_survey_state(
+        self,
+        survey_id: int,
+        state: dict[str, Any],
+        *,
+        place: str | None = None,
+        observer: str | None = None,
+    ) -> None:
+        """Keep where the wizard is, so that it can resume after anything."""
+        self.survey(survey_id)
+        self._db.execute("UPDATE survey SET state = ? WHERE id = ?", (json.dumps(state), survey_id))
+        if place is not None or observer is not None:
+            current = self.survey(survey_id)
+            self._db.execute(
+                "UPDATE survey SET place = ?, observer = ? WHERE id = ?",
+                (
+                    place if place is not None else current.place,
+                    observer if observer is not None else current.observer,
+                    survey_id,
+                ),
+            )
+
+    def finish_survey(self, survey_id: int, status: str = "finished") -> None:
+        if status not in ("finished", "abandoned"):
+            raise ValueError(f"a survey ends finished or abandoned, not {status!r}")
+        self.survey(survey_id)
+        self._db.execute(
+            "UPDATE survey SET status = ?, finished = ? WHERE id = ?", (status, _now(), survey_id)
+        )
+
+    @staticmethod
+    def _observation(row: sqlite3.Row) -> LogObservation:
+        return LogObservation(
+            survey_id=row["survey_id"],
+            phase=row["phase"],
+            entered=dt.datetime.fromisoformat(row["entered"]),
+            compass_deg=row["compass_deg"],
+            deviation_deg=row["deviation_deg"],
+            source=row["source"],
+            inputs=json.loads(row["inputs"]),
+            forces=tuple(json.loads(row["forces"])),
+            note=row["note"],
+            id=row["id"],
+        )
+
+    def observations(
+        self, survey_id: int, *, include_withdrawn: bool = False
+    ) -> list[LogObservation]:
+        """A survey's observations in the order they were entered."""
+        sql = "SELECT * FROM observation WHERE survey_id = ?"
+        if not include_withdrawn:
+            sql += " AND withdrawn = 0"
+        return [self._observation(r) for r in self._all(sql + " ORDER BY id", (survey_id,))]
+
+    def add_observation(self, observation: LogObservation) -> LogObservation:
+        """Record an observation; it is on disk when this returns."""
+        self.survey(self._id(observation.survey_id, "survey"))
+        cursor = self._db.execute(
+            """INSERT INTO observation (survey_id, phase, entered, compass_deg, deviation_deg, source, inputs, forces, note)
+               VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)""",
+            (
+                observation.survey_id,
+                observation.phase,
+                observation.entered.isoformat(timespec="seconds"),
+                observation.compass_deg,
+                observation.deviation_deg,
+                observation.source,
+                json.dumps(observation.inputs),
+                json.dumps(list(observation.forces)),
+                observation.note,
+            ),
+        )
+        return replace(observation, id=cursor.lastrowid)
+
+    def withdraw_observation(self, observation_id: int) -> None:
+        """Take an observation out of the computation; it stays in the log."""
+        cursor = self._db.execute(
+            "UPDATE observation SET withdrawn = 1 WHERE id = ?", (observation_id,)
+        )
+        if cursor.rowcount == 0:
+            raise RecordNotFoundError(f"observation {observation_id} is not in the compass log")
+
+    # --- import and export ------------------------------------------------------------
+
+    def export_card(self, card_id: int) -> dict[str, Any]:
+        card = self.card(card_id)
+        compass = self.compass(card.compass_id)  # type: ignore[arg-type]
+        vessel = self.vessel(compass.vessel_id)  # type: ignore[arg-type]
+        return card_to_document(card, vessel, compass, self.card_observations(card))
+
+    def export_survey(self, survey_id: int) -> dict[str, Any]:
+        survey = self.survey(survey_id)
+        compass = self.compass(survey.compass_id)  # type: ignore[arg-type]
+        vessel = self.vessel(compass.vessel_id)  # type: ignore[arg-type]
+        return survey_to_document(
+            survey, vessel, compass, self.observations(survey_id, include_withdrawn=False)
+        )
+
+    def _find_or_add(self, vessel: Vessel, compass: Compass) -> tuple[Vessel, Compass]:
+        """The vessel (by IMO number, else by name) and compass (by serial, else position) of a document."""
+        found = None
+        for known in self.vessels():
+            if known.demo:
+                continue
+            if (vessel.imo and known.imo == vessel.imo) or (
+                not vessel.imo and known.name.casefold() == vessel.name.casefold()
+            ):
+                found = known
+                break
+        if found is None:
+            found = self.add_vessel(vessel)
+        for known_compass in self.compasses(found.id):  # type: ignore[arg-type]
+            same_serial = compass.serial and known_compass.serial == compass.serial
+            same_place = not compass.serial and known_compass.position == compass.position
+            if same_serial or same_place:
+                return found, known_compass
+        return found, self.add_compass(replace(compass, vessel_id=found.id))
+
+    def import_card(self, document: CardDocument) -> Card:
+        """Add an imported card (and its vessel and compass if new) in one transaction."""
+        with self.transaction():
+            vessel, compass = self._find_or_add(document.vessel, document.compass)
+            survey_id = None
+            if document.observations:
+                started = dt.datetime.combine(document.card.issued, dt.time(12, 0))
+                survey = self.add_survey(
+                    Survey(
+                        compass.id,
+                        "full",
+                        started,
+                        "finished",
+                        document.card.place,
+                        document.card.observer,
+                        finished=started,
+                    )
+                )
+                survey_id = survey.id
+                for o in document.observations:
+                    self.add_observation(
+                        LogObservation(
+                            survey_id,
+                            "residual",
+                            started,
+                            o.compass_deg,
+                            o.deviation_deg,
+                            "imported",
+                            forces=(o.force,) if o.force else (),
+                        )
+                    )
+            previous = self.current_card(compass.id)  # type: ignore[arg-type]
+            return self.add_card(
+                replace(
+                    document.card,
+                    compass_id=compass.id,
+                    survey_id=survey_id,
+                    previous_id=previous.id if previous else None,
+                )
+            )
+
+    def import_survey(self, document: SurveyDocument) -> Survey:
+        """Add an imported survey with every observation, in one transaction."""
+        with self.transaction():
+            _, compass = self._find_or_add(document.vessel, document.compass)
+            survey = self.add_survey(replace(document.survey, compass_id=compass.id))
+            for o in document.log:
+                self.add_observation(replace(o, survey_id=survey.id))
+            return survey
+
+    # --- settings ------------------------------------------------------------------------
+
+    def setting(self, setting: Setting[T]) -> T:
+        row = self._db.execute("SELECT value FROM setting WHERE key = ?", (setting.key,)).fetchone()
+        return setting.decode(row[0] if row else None)
+
+    def set_setting(self, setting: Setting[T], value: T) -> None:
+        checked = setting.check(value)
+        self._db.execute(
+            "INSERT INTO setting (key, value) VALUES (?, ?) ON CONFLICT(key) DO UPDATE SET value = excluded.value",
+            (setting.key, json.dumps(checked)),
+        )
+
+    # --- helpers -------------------------------------------------------------------------
+
+    @staticmethod
+    def _id(value: int | None, what: str) -> int:
+        if value is None:
+            raise RecordNotFoundError(f"the {what} has not been stored yet")
+        return value

@@ -1,0 +1,137 @@
+"""Every setting declared once: key, type, default, limits and a translatable description.
+
+The values live in the compass log itself (table ``setting``), so a test's
+temporary data folder isolates them and a corrupt config file cannot happen.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from typing import Any, Generic, TypeVar
+
+T = TypeVar("T", int, float, str)
+
+
+def QT_TRANSLATE_NOOP(context: str, text: str) -> str:  # noqa: N802 - the name lupdate looks for
+    """Mark a text for translation where Qt is not imported; the UI translates it."""
+    return text
+
+
+@dataclass(frozen=True)
+class Setting(Generic[T]):
+    """One setting: its stored key, type and default, and what it means."""
+
+    key: str
+    type: type[T]
+    default: T
+    description: str
+    choices: tuple[T, ...] = ()
+    minimum: float | None = None
+    maximum: float | None = None
+
+    def check(self, value: Any) -> T:
+        """The value if it fits this setting; ValueError naming the setting if not."""
+        if self.type is float and isinstance(value, int) and not isinstance(value, bool):
+            value = float(value)
+        if not isinstance(value, self.type) or isinstance(value, bool):
+            raise ValueError(f"{self.key}: expected {self.type.__name__}, got {value!r}")
+        if self.choices and value not in self.choices:
+            raise ValueError(f"{self.key}: must be one of {self.choices}, got {value!r}")
+        if self.minimum is not None and value < self.minimum:  # type: ignore[operator]
+            raise ValueError(f"{self.key}: must be at least {self.minimum}")
+        if self.maximum is not None and value > self.maximum:  # type: ignore[operator]
+            raise ValueError(f"{self.key}: must be at most {self.maximum}")
+        return value  # type: ignore[no-any-return]
+
+    def decode(self, stored: str | None) -> T:
+        """The stored value, or the default if none is stored or it no longer fits."""
+        if stored is None:
+            return self.default
+        try:
+            return self.check(json.loads(stored))
+        except (ValueError, TypeError):
+            return self.default
+
+
+_C = "settings"
+TABLE_STEP = Setting(
+    "table_step",
+    int,
+    10,
+    QT_TRANSLATE_NOOP(_C, "Step of the deviation table (degrees)"),
+    choices=(10, 15),
+)
+ANGLE_FORMAT = Setting(
+    "angle_format",
+    str,
+    "decimal",
+    QT_TRANSLATE_NOOP(_C, "Show angles as decimal degrees or degrees and minutes"),
+    choices=("decimal", "dm"),
+)
+CARD_AGE_LIMIT_DAYS = Setting(
+    "card_age_limit_days",
+    int,
+    365,
+    QT_TRANSLATE_NOOP(_C, "A card older than this many days is marked old"),
+    minimum=1,
+    maximum=3650,
+)
+DRIFT_TOLERANCE_DEG = Setting(
+    "drift_tolerance_deg",
+    float,
+    1.0,
+    QT_TRANSLATE_NOOP(_C, "Mark a coefficient that moved more than this between cards (degrees)"),
+    minimum=0.1,
+    maximum=20.0,
+)
+RESIDUAL_TOLERANCE_DEG = Setting(
+    "residual_tolerance_deg",
+    float,
+    3.0,
+    QT_TRANSLATE_NOOP(_C, "Largest residual deviation of a compensated compass (degrees)"),
+    minimum=0.5,
+    maximum=10.0,
+)
+UPDATE_TOLERANCE_DEG = Setting(
+    "update_tolerance_deg",
+    float,
+    1.0,
+    QT_TRANSLATE_NOOP(_C, "A single-heading update within this needs no adjustment (degrees)"),
+    minimum=0.1,
+    maximum=5.0,
+)
+OBSERVER = Setting(
+    "observer", str, "", QT_TRANSLATE_NOOP(_C, "Observer's or adjuster's name, put on new cards")
+)
+PALETTE = Setting(
+    "palette",
+    str,
+    "day",
+    QT_TRANSLATE_NOOP(_C, "Colours: day, dusk or night"),
+    choices=("day", "dusk", "night"),
+)
+PAPER = Setting(
+    "paper", str, "A4", QT_TRANSLATE_NOOP(_C, "Paper size for printing"), choices=("A4", "Letter")
+)
+VALIDITY_DAYS = Setting(
+    "validity_days",
+    int,
+    365,
+    QT_TRANSLATE_NOOP(_C, "How long a new card is valid (days)"),
+    minimum=1,
+    maximum=3650,
+)
+
+ALL_SETTINGS: tuple[Setting[Any], ...] = (
+    TABLE_STEP,
+    ANGLE_FORMAT,
+    CARD_AGE_LIMIT_DAYS,
+    DRIFT_TOLERANCE_DEG,
+    RESIDUAL_TOLERANCE_DEG,
+    UPDATE_TOLERANCE_DEG,
+    VALIDITY_DAYS,
+    OBSERVER,
+    PALETTE,
+    PAPER,
+)

@@ -1,0 +1,1 @@
+"""The procedures as plain, Qt-free flows: what to ask, what to check, what to say."""

@@ -1,0 +1,373 @@
+"""The card view: one deviation card as the compass adjuster issued it.
+
+Coefficients (exact, in degrees, and the harmonics an old card would print),
+λ and M, N, U, V, the corrector positions, how and when the card was made and
+until when it is valid, the deviation table both ways, and the curve.
+"""
+
+from __future__ import annotations
+
+from PySide6.QtCore import Qt, Signal
+from PySide6.QtWidgets import (
+    QAbstractItemView,
+    QComboBox,
+    QFormLayout,
+    QFrame,
+    QGridLayout,
+    QGroupBox,
+    QHBoxLayout,
+    QHeaderView,
+    QLabel,
+    QTableWidget,
+    QTableWidgetItem,
+    QVBoxLayout,
+    QWidget,
+)
+
+from compass_gui.core.coefficients import COEFFICIENT_NAMES, ShieldingConstants
+from compass_gui.core.model import DeviationTable, table_headings
+from compass_gui.core.records import MagnetSet
+from compass_gui.survey.workspace import CardContext, DisplayOptions
+from compass_gui.ui.palettes import Colours, PaletteManager
+from compass_gui.ui.plots import DeviationPlot
+
+__all__ = ["CardView", "DeviationTableWidget"]
+
+
+class DeviationTableWidget(QTableWidget):
+    """A deviation table: entering heading, deviation, resulting heading."""
+
+    def __init__(self, first: str, second: str, parent: QWidget | None = None) -> None:
+        super().__init__(0, 3, parent)
+        self.setHorizontalHeaderLabels([first, self.tr("Deviation"), second])
+        self.verticalHeader().setVisible(False)
+        self.setEditTriggers(QAbstractItemView.EditTrigger.NoEditTriggers)
+        self.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
+        self.setAlternatingRowColors(True)
+        self.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.Stretch)
+        self.setMinimumWidth(230)
+
+    def show_table(self, table: DeviationTable, options: DisplayOptions) -> None:
+        self.setRowCount(len(table))
+        for row in range(len(table)):
+            cells = (
+                options.heading(
+                    float(table.heading_deg[row]),
+                    0 if float(table.heading_deg[row]).is_integer() else 1,
+                ),
+                options.deviation(float(table.deviation_deg[row])),
+                options.heading(float(table.result_deg[row])),
+            )
+            for column, text in enumerate(cells):
+                item = QTableWidgetItem(text)
+                item.setTextAlignment(Qt.AlignmentFlag.AlignCenter)
+                if column == 0 and float(table.heading_deg[row]) % 45 == 0:
+                    font = item.font()
+                    font.setBold(True)
+                    item.setFont(font)
+                self.setItem(row, column, item)
+
+    def column_texts(self, column: int) -> list[str]:
+        return [self.item(row, column).text() for row in range(self.rowCount())]
+
+
+class CardView(QWidget):
+    """Shows a :class:`CardContext`; emits :attr:`step_changed` when the user picks a table step."""
+
+    step_changed = Signal(int)
+
+    def __init__(self, palettes: PaletteManager, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self._palettes = palettes
+        self._context: CardContext | None = None
+        self._options = DisplayOptions()
+
+        self.title = QLabel()
+        self.title.setObjectName("cardTitle")
+        self.title.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
+        self.subtitle = QLabel()
+        self.subtitle.setWordWrap(True)
+        self.validity = QLabel()
+        self.validity.setObjectName("validity")
+        self.validity.setWordWrap(True)
+        self.empty = QLabel(
+            self.tr("No card yet for this compass. Start a full compensation, or import a card.")
+        )
+        self.empty.setAlignment(Qt.AlignmentFlag.AlignCenter)
+        self.empty.setWordWrap(True)
+
+        self.coefficients = QTableWidget(len(COEFFICIENT_NAMES), 2)
+        self.coefficients.setHorizontalHeaderLabels([self.tr("Exact"), self.tr("Harmonics")])
+        self.coefficients.setVerticalHeaderLabels(list(COEFFICIENT_NAMES))
+        self.coefficients.setEditTriggers(QAbstractItemView.EditTrigger.NoEditTriggers)
+        self.coefficients.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.Stretch)
+        self.coefficients.setFixedHeight(
+            self.coefficients.verticalHeader().length()
+            + self.coefficients.horizontalHeader().height()
+            + 4
+        )
+        self.coefficients.setToolTip(
+            self.tr(
+                "Exact coefficients of the deviation model (×180/π), and the harmonics of the curve that old cards print"
+            )
+        )
+        self.lam = QLabel()
+        self.constants = QLabel()
+        self.constants.setToolTip(
+            self.tr("Constants of the simplified single-heading formula (12)")
+        )
+        coefficient_box = QGroupBox(self.tr("Coefficients"))
+        box = QVBoxLayout(coefficient_box)
+        box.addWidget(self.coefficients)
+        form = QFormLayout()
+        form.addRow(self.tr("Shielding λ:"), self.lam)
+        form.addRow(self.tr("M, N, U, V:"), self.constants)
+        box.addLayout(form)
+
+        corrector_box = QGroupBox(self.tr("Correctors"))
+        self.corrector_form = QFormLayout(corrector_box)
+        self.corrector_labels: dict[str, QLabel] = {}
+        for key, label in (
+            ("b", self.tr("Fore-and-aft magnets (B):")),
+            ("c", self.tr("Athwartship magnets (C):")),
+            ("spheres", self.tr("Spheres (D):")),
+            ("flinders", self.tr("Flinders bar:")),
+            ("heeling", self.tr("Heeling magnet:")),
+        ):
+            value = QLabel()
+            value.setWordWrap(True)
+            self.corrector_labels[key] = value
+            self.corrector_form.addRow(label, value)
+
+        self.update_box = QGroupBox(self.tr("Single-heading update"))
+        self.update_text = QLabel()
+        self.update_text.setWordWrap(True)
+        QVBoxLayout(self.update_box).addWidget(self.update_text)
+
+        left = QWidget()
+        left_layout = QVBoxLayout(left)
+        left_layout.setContentsMargins(0, 0, 0, 0)
+        for widget in (coefficient_box, self.update_box, corrector_box):
+            left_layout.addWidget(widget)
+        left_layout.addStretch(1)
+        left.setMinimumWidth(330)
+        left.setMaximumWidth(420)
+
+        self.plot = DeviationPlot(palettes)
+        self.by_compass = DeviationTableWidget(self.tr("Compass"), self.tr("Magnetic"))
+        self.by_magnetic = DeviationTableWidget(self.tr("Magnetic"), self.tr("Compass"))
+        self.step = QComboBox()
+        self.step.addItem(self.tr("every 10° with 045, 135, …"), 10)
+        self.step.addItem(self.tr("every 15°"), 15)
+        self.step.currentIndexChanged.connect(self._step_picked)
+        tables = QWidget()
+        grid = QGridLayout(tables)
+        grid.setContentsMargins(0, 0, 0, 0)
+        grid.addWidget(QLabel(self.tr("<b>By compass heading</b> — residual deviation")), 0, 0)
+        grid.addWidget(
+            QLabel(self.tr("<b>By magnetic heading</b> — for the course to steer")), 0, 1
+        )
+        grid.addWidget(self.by_compass, 1, 0)
+        grid.addWidget(self.by_magnetic, 1, 1)
+        step_row = QHBoxLayout()
+        step_row.addWidget(QLabel(self.tr("Table step:")))
+        step_row.addWidget(self.step)
+        step_row.addStretch(1)
+        grid.addLayout(step_row, 2, 0, 1, 2)
+
+        right = QWidget()
+        right_layout = QVBoxLayout(right)
+        right_layout.setContentsMargins(0, 0, 0, 0)
+        right_layout.addWidget(self.plot, 2)
+        right_layout.addWidget(tables, 3)
+
+        body = QWidget()
+        body_layout = QHBoxLayout(body)
+        body_layout.setContentsMargins(0, 0, 0, 0)
+        body_layout.addWidget(left)
+        body_layout.addWidget(right, 1)
+        self.body = body
+
+        header = QFrame()
+        header_layout = QVBoxLayout(header)
+        header_layout.setContentsMargins(0, 0, 0, 4)
+        header_layout.addWidget(self.title)
+        header_layout.addWidget(self.subtitle)
+        header_layout.addWidget(self.validity)
+
+        layout = QVBoxLayout(self)
+        layout.addWidget(header)
+        layout.addWidget(body, 1)
+        layout.addWidget(self.empty, 1)
+        palettes.changed.connect(self._restyle)
+        self._restyle(palettes.colours)
+        self.show_context(None, self._options)
+
+    # --- showing a card ------------------------------------------------------------------
+
+    def show_context(
+        self, context: CardContext | None, options: DisplayOptions, *, heading: str = ""
+    ) -> None:
+        self._context = context
+        self._options = options
+        index = self.step.findData(options.table_step_deg)
+        self.step.blockSignals(True)
+        self.step.setCurrentIndex(max(index, 0))
+        self.step.blockSignals(False)
+        self.body.setVisible(context is not None)
+        self.empty.setVisible(context is None)
+        self.plot.show_card(context, options.residual_tolerance_deg)
+        if context is None:
+            self.title.setText(heading)
+            self.subtitle.setText("")
+            self.validity.setText("")
+            return
+        card = context.card
+        self.title.setText(f"{context.vessel.name} — {self._compass_label(context)}")
+        self.subtitle.setText(self._how_made(context))
+        self._show_validity(context, options)
+        model = context.model
+        exact = card.coefficients.degrees()
+        harmonics = model.harmonics().as_dict()
+        for row, name in enumerate(COEFFICIENT_NAMES):
+            for column, value in enumerate((exact[name], harmonics[name])):
+                item = QTableWidgetItem(options.deviation(value, 2))
+                item.setTextAlignment(Qt.AlignmentFlag.AlignCenter)
+                self.coefficients.setItem(row, column, item)
+        self.lam.setText(f"{card.lam:.4f}" if card.lam is not None else self.tr("not determined"))
+        k = ShieldingConstants.from_coefficients(card.coefficients).as_dict()
+        self.constants.setText(
+            f"M {k['M']:+.2f}°, N {k['N']:.4f}, U {k['U']:+.2f}°, V {k['V']:.4f}"
+        )
+        self._show_correctors(context)
+        self._show_update(context, options)
+        headings = table_headings(options.table_step_deg, intercardinals=True)
+        self.by_compass.show_table(model.table_by_compass(headings), options)
+        self.by_magnetic.show_table(model.table_by_magnetic(headings), options)
+
+    def _compass_label(self, context: CardContext) -> str:
+        position = {
+            "standard": self.tr("Standard compass"),
+            "steering": self.tr("Steering compass"),
+            "spare": self.tr("Spare compass"),
+        }[context.compass.position]
+        return f"{position}, S/N {context.compass.serial}" if context.compass.serial else position
+
+    def _how_made(self, context: CardContext) -> str:
+        card = context.card
+        kind = {
+            "full": self.tr("Full compensation"),
+            "update": self.tr("Single-heading update"),
+            "lambda": self.tr("λ determined with the deflector"),
+            "imported": self.tr("Imported card"),
+        }[card.kind]
+        parts = [self.tr("Card {number}: {kind}").format(number=context.number, kind=kind)]
+        if card.kind == "update" and context.previous is not None:
+            parts.append(
+                self.tr("of card {number} of {date}").format(
+                    number=context.number - 1, date=context.previous.issued.isoformat()
+                )
+            )
+        parts.append(self.tr("issued {date}").format(date=card.issued.isoformat()))
+        if card.observer:
+            parts.append(self.tr("by {name}").format(name=card.observer))
+        if card.place:
+            parts.append(self.tr("at {place}").format(place=card.place))
+        if context.vessel.demo:
+            parts.append(self.tr("(demonstration data)"))
+        return " · ".join(parts)
+
+    def _show_validity(self, context: CardContext, options: DisplayOptions) -> None:
+        card = context.card
+        texts = []
+        warn = False
+        if not context.is_current:
+            texts.append(self.tr("Superseded by a newer card; kept for the record."))
+        else:
+            if card.valid_until is not None:
+                left = (card.valid_until - options.today).days
+                if left < 0:
+                    texts.append(
+                        self.tr("Valid until {date}: expired {days} days ago.").format(
+                            date=card.valid_until.isoformat(), days=-left
+                        )
+                    )
+                    warn = True
+                else:
+                    texts.append(
+                        self.tr("Valid until {date} ({days} days left).").format(
+                            date=card.valid_until.isoformat(), days=left
+                        )
+                    )
+            age = card.age_days(options.today)
+            if age > options.card_age_limit_days:
+                texts.append(
+                    self.tr("The card is {age} days old (limit {limit}).").format(
+                        age=age, limit=options.card_age_limit_days
+                    )
+                )
+                warn = True
+        if card.notes and card.kind != "update":
+            texts.append(card.notes)
+        self.validity.setText(" ".join(texts))
+        self.validity.setProperty("warn", warn)
+        self._restyle(self._palettes.colours)
+
+    def _show_correctors(self, context: CardContext) -> None:
+        correctors = context.card.correctors
+
+        def magnets(magnet_set: MagnetSet) -> str:
+            if magnet_set.count == 0 and not magnet_set.position:
+                return self.tr("none recorded")
+            return magnet_set.describe()
+
+        values = {
+            "b": magnets(correctors.b_magnets),
+            "c": magnets(correctors.c_magnets),
+            "spheres": correctors.spheres or self.tr("none recorded"),
+            "flinders": correctors.flinders_bar or self.tr("none recorded"),
+            "heeling": correctors.heeling_magnet or self.tr("none recorded"),
+        }
+        for key, text in values.items():
+            self.corrector_labels[key].setText(text)
+
+    def _show_update(self, context: CardContext, options: DisplayOptions) -> None:
+        update = context.card.update
+        self.update_box.setVisible(update is not None)
+        if update is None:
+            return
+        lines = [
+            self.tr(
+                "On compass heading {heading}: deviation {deviation}, deflector {force:.1f} (ashore {shore:.1f})."
+            ).format(
+                heading=options.heading(update.compass_deg, 0),
+                deviation=options.deviation(update.deviation_deg),
+                force=update.force,
+                shore=update.shore_force,
+            ),
+            self.tr("Found B {b}, C {c}; ΔB {db}, ΔC {dc}.").format(
+                b=options.deviation(update.found_B_deg, 2),
+                c=options.deviation(update.found_C_deg, 2),
+                db=options.deviation(update.delta_B_deg, 2),
+                dc=options.deviation(update.delta_C_deg, 2),
+            ),
+            self.tr(
+                "B and C were restored with the corrector magnets; the card's validity is extended."
+            )
+            if update.adjusted
+            else self.tr("Within tolerance: no adjustment; the card's validity is extended."),
+        ]
+        self.update_text.setText("\n".join(lines))
+
+    def _step_picked(self) -> None:
+        self.step_changed.emit(int(self.step.currentData()))
+
+    def _restyle(self, colours: Colours) -> None:
+        warn = bool(self.validity.property("warn"))
+        self.validity.setStyleSheet(
+            f"color: {colours.warning if warn else colours.dim_text};"
+            + (" font-weight: bold;" if warn else "")
+        )
+        self.title.setStyleSheet(f"font-size: 15pt; font-weight: bold; color: {colours.text};")
+        self.subtitle.setStyleSheet(f"color: {colours.text};")
+        self.empty.setStyleSheet(f"color: {colours.dim_text}; font-size: 12pt;")

@@ -1,0 +1,201 @@
+"""Small dialogs: a vessel, a compass, the settings, and confirmations that never delete silently."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from PySide6.QtCore import QCoreApplication
+from PySide6.QtWidgets import (
+    QComboBox,
+    QDialog,
+    QDialogButtonBox,
+    QDoubleSpinBox,
+    QFormLayout,
+    QLabel,
+    QLineEdit,
+    QMessageBox,
+    QSpinBox,
+    QVBoxLayout,
+    QWidget,
+)
+
+from compass_gui.core.errors import InputError
+from compass_gui.core.records import COMPASS_POSITIONS, check_imo
+from compass_gui.store.log import RecordCount
+from compass_gui.store.settings import ALL_SETTINGS, Setting
+
+__all__ = ["CompassDialog", "SettingsDialog", "VesselDialog", "confirm_delete"]
+
+
+class _FormDialog(QDialog):
+    def __init__(self, title: str, parent: QWidget | None) -> None:
+        super().__init__(parent)
+        self.setWindowTitle(title)
+        self.form = QFormLayout()
+        self.message = QLabel()
+        self.message.setObjectName("formMessage")
+        self.message.setWordWrap(True)
+        self.buttons = QDialogButtonBox(
+            QDialogButtonBox.StandardButton.Ok | QDialogButtonBox.StandardButton.Cancel
+        )
+        self.buttons.accepted.connect(self._try_accept)
+        self.buttons.rejected.connect(self.reject)
+        layout = QVBoxLayout(self)
+        layout.addLayout(self.form)
+        layout.addWidget(self.message)
+        layout.addWidget(self.buttons)
+
+    def problem(self) -> str:
+        """What is wrong with the entries, or '' if they can be saved."""
+        return ""
+
+    def _try_accept(self) -> None:
+        problem = self.problem()
+        self.message.setText(problem)
+        if not problem:
+            self.accept()
+
+
+class VesselDialog(_FormDialog):
+    def __init__(
+        self,
+        parent: QWidget | None = None,
+        *,
+        name: str = "",
+        imo: str = "",
+        call_sign: str = "",
+        title: str = "",
+    ) -> None:
+        super().__init__(title or self.tr("Vessel"), parent)
+        self.name = QLineEdit(name)
+        self.name.setPlaceholderText(self.tr("e.g. Nordic Star"))
+        self.imo = QLineEdit(imo)
+        self.imo.setPlaceholderText(self.tr("7 digits, e.g. 9074729"))
+        self.call_sign = QLineEdit(call_sign)
+        self.form.addRow(self.tr("&Name:"), self.name)
+        self.form.addRow(self.tr("&IMO number:"), self.imo)
+        self.form.addRow(self.tr("&Call sign:"), self.call_sign)
+
+    def problem(self) -> str:
+        if not self.name.text().strip():
+            return self.tr("A vessel needs a name.")
+        try:
+            check_imo(self.imo.text())
+        except InputError as error:
+            return self.tr("IMO number: {message}").format(message=error.message)
+        return ""
+
+    def values(self) -> tuple[str, str, str]:
+        return self.name.text().strip(), check_imo(self.imo.text()), self.call_sign.text().strip()
+
+
+class CompassDialog(_FormDialog):
+    def __init__(
+        self,
+        parent: QWidget | None = None,
+        *,
+        position: str = "standard",
+        maker: str = "",
+        model: str = "",
+        serial: str = "",
+        title: str = "",
+    ) -> None:
+        super().__init__(title or self.tr("Compass"), parent)
+        self.position = QComboBox()
+        labels = {
+            "standard": self.tr("Standard"),
+            "steering": self.tr("Steering"),
+            "spare": self.tr("Spare"),
+        }
+        for key in COMPASS_POSITIONS:
+            self.position.addItem(labels[key], key)
+        self.position.setCurrentIndex(max(self.position.findData(position), 0))
+        self.maker = QLineEdit(maker)
+        self.model = QLineEdit(model)
+        self.serial = QLineEdit(serial)
+        self.form.addRow(self.tr("&Position:"), self.position)
+        self.form.addRow(self.tr("&Maker:"), self.maker)
+        self.form.addRow(self.tr("M&odel:"), self.model)
+        self.form.addRow(self.tr("&Serial number:"), self.serial)
+
+    def values(self) -> tuple[str, str, str, str]:
+        return (
+            str(self.position.currentData()),
+            self.maker.text().strip(),
+            self.model.text().strip(),
+            self.serial.text().strip(),
+        )
+
+
+class SettingsDialog(_FormDialog):
+    """Every declared setting, with the editor its type calls for."""
+
+    def __init__(self, values: dict[str, Any], parent: QWidget | None = None) -> None:
+        super().__init__(self.tr("Settings"), parent)
+        self.editors: dict[str, QWidget] = {}
+        for setting in ALL_SETTINGS:
+            if setting.key == "palette":
+                continue  # chosen from the View menu
+            editor = self._editor(setting, values[setting.key])
+            self.editors[setting.key] = editor
+            label = QLabel(self.translated(setting.description) + ":")
+            label.setWordWrap(True)
+            label.setBuddy(editor)
+            self.form.addRow(label, editor)
+        self.setMinimumWidth(560)
+
+    def translated(self, text: str) -> str:
+        return QCoreApplication.translate("settings", text)
+
+    def _editor(self, setting: Setting[Any], value: Any) -> QWidget:
+        if setting.choices:
+            box = QComboBox()
+            for choice in setting.choices:
+                box.addItem(str(choice), choice)
+            box.setCurrentIndex(max(box.findData(value), 0))
+            return box
+        if setting.type is int:
+            spin = QSpinBox()
+            spin.setRange(int(setting.minimum or 0), int(setting.maximum or 100000))
+            spin.setValue(int(value))
+            return spin
+        if setting.type is float:
+            dspin = QDoubleSpinBox()
+            dspin.setDecimals(1)
+            dspin.setSingleStep(0.5)
+            dspin.setRange(float(setting.minimum or 0.0), float(setting.maximum or 1000.0))
+            dspin.setValue(float(value))
+            return dspin
+        return QLineEdit(str(value))
+
+    def values(self) -> dict[str, Any]:
+        result: dict[str, Any] = {}
+        for key, editor in self.editors.items():
+            if isinstance(editor, QComboBox):
+                result[key] = editor.currentData()
+            elif isinstance(editor, QSpinBox | QDoubleSpinBox):
+                result[key] = editor.value()
+            elif isinstance(editor, QLineEdit):
+                result[key] = editor.text().strip()
+        return result
+
+
+def confirm_delete(parent: QWidget, what: str, count: RecordCount) -> bool:
+    """Ask before deleting; say plainly what would go with it. Cancel is the default."""
+    box = QMessageBox(parent)
+    box.setIcon(QMessageBox.Icon.Warning)
+    box.setWindowTitle(parent.tr("Delete"))
+    if count.has_records:
+        box.setText(parent.tr("Delete {what} and everything recorded on it?").format(what=what))
+        box.setInformativeText(
+            parent.tr(
+                "It has {records}. They will be deleted from the compass log for good; export them first to keep a copy."
+            ).format(records=count.describe())
+        )
+    else:
+        box.setText(parent.tr("Delete {what}?").format(what=what))
+    delete = box.addButton(parent.tr("Delete"), QMessageBox.ButtonRole.DestructiveRole)
+    cancel = box.addButton(QMessageBox.StandardButton.Cancel)
+    box.setDefaultButton(cancel)
+    box.exec()
+    return box.clickedButton() is delete

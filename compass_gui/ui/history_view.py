@@ -1,0 +1,108 @@
+"""The history of a compass: every card's coefficients over time, drift and age marked."""
+
+from __future__ import annotations
+
+from PySide6.QtCore import Qt
+from PySide6.QtWidgets import (
+    QAbstractItemView,
+    QHeaderView,
+    QLabel,
+    QSplitter,
+    QTableWidget,
+    QTableWidgetItem,
+    QVBoxLayout,
+    QWidget,
+)
+
+from compass_gui.core.coefficients import COEFFICIENT_NAMES
+from compass_gui.core.history import CardHistory
+from compass_gui.survey.workspace import DisplayOptions
+from compass_gui.ui.palettes import PaletteManager
+from compass_gui.ui.plots import HistoryPlot
+
+__all__ = ["HistoryView"]
+
+
+class HistoryView(QWidget):
+    def __init__(self, palettes: PaletteManager, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self._palettes = palettes
+        self.summary = QLabel()
+        self.summary.setWordWrap(True)
+        self.plot = HistoryPlot(palettes)
+        self.table = QTableWidget(0, 9)
+        self.table.setHorizontalHeaderLabels(
+            [self.tr("Issued"), self.tr("Card"), *COEFFICIENT_NAMES, "λ", self.tr("Moved")]
+        )
+        self.table.verticalHeader().setVisible(False)
+        self.table.setEditTriggers(QAbstractItemView.EditTrigger.NoEditTriggers)
+        self.table.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
+        self.table.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.ResizeToContents)
+        self.table.horizontalHeader().setStretchLastSection(True)
+        splitter = QSplitter(Qt.Orientation.Vertical)
+        splitter.addWidget(self.plot)
+        splitter.addWidget(self.table)
+        splitter.setStretchFactor(0, 3)
+        splitter.setStretchFactor(1, 1)
+        layout = QVBoxLayout(self)
+        layout.addWidget(self.summary)
+        layout.addWidget(splitter, 1)
+
+    def show_history(self, history: CardHistory | None, options: DisplayOptions) -> None:
+        self.plot.show_history(history)
+        if history is None or not history.points:
+            self.summary.setText(self.tr("No cards yet for this compass."))
+            self.table.setRowCount(0)
+            return
+        kinds = {
+            "full": self.tr("full compensation"),
+            "update": self.tr("single-heading update"),
+            "lambda": self.tr("λ"),
+            "imported": self.tr("imported"),
+        }
+        self.table.setRowCount(len(history.points))
+        for row, point in enumerate(reversed(history.points)):
+            moved = ", ".join(
+                f"{name} {options.deviation(change, 2)}"
+                for name, change in point.moved_deg.items()
+                if abs(change) >= 0.005
+            )
+            if point.drifted:
+                moved = "⚠ " + moved
+            cells = [
+                point.card.issued.isoformat(),
+                kinds[point.card.kind],
+                *(options.deviation(point.coefficients_deg[name], 2) for name in COEFFICIENT_NAMES),
+                f"{point.card.lam:.4f}" if point.card.lam is not None else "—",
+                moved,
+            ]
+            for column, text in enumerate(cells):
+                item = QTableWidgetItem(text)
+                if point.drifted and column == len(cells) - 1:
+                    item.setForeground(self.palette().brightText())
+                self.table.setItem(row, column, item)
+        lines = [
+            self.tr(
+                "{count} cards since {first}. The card in force is {age} days old (limit {limit})."
+            ).format(
+                count=len(history.points),
+                first=history.points[0].card.issued.isoformat(),
+                age=history.age_days,
+                limit=history.age_limit_days,
+            )
+        ]
+        if history.is_old:
+            lines.append(
+                self.tr(
+                    "⚠ The card is old: check B and C with a single-heading update, or swing the ship."
+                )
+            )
+        drifted = [p for p in history.points if p.drifted]
+        if drifted:
+            last = drifted[-1]
+            lines.append(
+                self.tr("⚠ On {date} {names} had moved beyond the tolerance.").format(
+                    date=last.card.issued.isoformat(), names=" and ".join(last.drifted)
+                )
+            )
+        self.summary.setText(" ".join(lines))

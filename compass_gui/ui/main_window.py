@@ -1,0 +1,441 @@
+"""The main window: a thin frame that wires the navigator to the views.
+
+It asks the :class:`Workspace` for what to show and hands model objects to
+the views; files, records and numbers are the workspace's business.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from PySide6.QtCore import Qt
+from PySide6.QtGui import QAction, QActionGroup, QCloseEvent, QKeySequence
+from PySide6.QtWidgets import (
+    QDockWidget,
+    QFileDialog,
+    QHBoxLayout,
+    QLabel,
+    QMainWindow,
+    QMessageBox,
+    QProgressBar,
+    QPushButton,
+    QTabWidget,
+    QVBoxLayout,
+    QWidget,
+)
+
+from compass_gui import __version__
+from compass_gui.core.errors import CompassError
+from compass_gui.store import HasRecordsError, RecordNotFoundError, StoreError
+from compass_gui.store.settings import ALL_SETTINGS, PALETTE, TABLE_STEP
+from compass_gui.survey.workspace import CardContext, Workspace
+from compass_gui.ui.accuracy_view import AccuracyView
+from compass_gui.ui.card_view import CardView
+from compass_gui.ui.converter_widget import ConverterWidget
+from compass_gui.ui.dialogs import CompassDialog, SettingsDialog, VesselDialog, confirm_delete
+from compass_gui.ui.history_view import HistoryView
+from compass_gui.ui.navigator import Navigator, NavigatorItem
+from compass_gui.ui.palettes import PaletteManager
+from compass_gui.ui.tasks import TaskRunner
+
+__all__ = ["MainWindow"]
+
+
+class MainWindow(QMainWindow):
+    def __init__(
+        self, workspace: Workspace, palettes: PaletteManager, parent: QWidget | None = None
+    ) -> None:
+        super().__init__(parent)
+        self.workspace = workspace
+        self.palettes = palettes
+        self.tasks = TaskRunner(self)
+        self.context: CardContext | None = None
+        self.selected: NavigatorItem | None = None
+        self.setWindowTitle(self.tr("Compass deviation — compass log"))
+        self.resize(1360, 860)
+
+        self.navigator = Navigator()
+        self.navigator.picked.connect(self._picked)
+        self.card_view = CardView(palettes)
+        self.card_view.step_changed.connect(self._step_changed)
+        self.history_view = HistoryView(palettes)
+        self.accuracy_view = AccuracyView(palettes, self.tasks)
+        self.converter = ConverterWidget()
+
+        self.tabs = QTabWidget()
+        self.tabs.addTab(self.card_view, self.tr("&Card"))
+        self.tabs.addTab(self.history_view, self.tr("&History"))
+        self.tabs.addTab(self.accuracy_view, self.tr("&Accuracy of an update"))
+        self.setCentralWidget(self.tabs)
+
+        self._build_actions()
+        self._build_navigator_dock()
+        converter_dock = QDockWidget(self.tr("Converter"), self)
+        converter_dock.setObjectName("converterDock")
+        converter_dock.setWidget(self.converter)
+        self.converter.setMinimumWidth(230)
+        converter_dock.setFeatures(
+            QDockWidget.DockWidgetFeature.DockWidgetMovable
+            | QDockWidget.DockWidgetFeature.DockWidgetFloatable
+        )
+        self.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, converter_dock)
+        self.view_menu.addAction(converter_dock.toggleViewAction())
+
+        self.busy = QProgressBar()
+        self.busy.setMaximumWidth(220)
+        self.busy.setRange(0, 100)
+        self.busy.hide()
+        self.busy_label = QLabel()
+        self.statusBar().addPermanentWidget(self.busy_label)
+        self.statusBar().addPermanentWidget(self.busy)
+        self.statusBar().addWidget(
+            QLabel(self.tr("Compass log: {folder}").format(folder=workspace.log.folder))
+        )
+        self.tasks.busy_changed.connect(self._busy_changed)
+        self.tasks.progress.connect(lambda fraction: self.busy.setValue(int(100 * fraction)))
+
+        palettes.apply(workspace.log.setting(PALETTE))
+        self._palette_actions[palettes.colours.name].setChecked(True)
+        self.refresh()
+
+    # --- building -----------------------------------------------------------------------
+
+    def _action(
+        self, text: str, slot: object, shortcut: QKeySequence | str | None = None, tip: str = ""
+    ) -> QAction:
+        action = QAction(text, self)
+        action.triggered.connect(slot)  # type: ignore[arg-type]
+        if shortcut is not None:
+            action.setShortcut(QKeySequence(shortcut))
+        if tip:
+            action.setStatusTip(tip)
+        return action
+
+    def _build_actions(self) -> None:
+        menu = self.menuBar()
+        file_menu = menu.addMenu(self.tr("&File"))
+        self.import_action = self._action(
+            self.tr("&Import card or survey…"), self.import_file, QKeySequence.StandardKey.Open
+        )
+        self.export_card_action = self._action(self.tr("&Export card…"), self.export_card, "Ctrl+E")
+        self.export_survey_action = self._action(
+            self.tr("Export the card's &survey…"), self.export_survey
+        )
+        file_menu.addActions(
+            [self.import_action, self.export_card_action, self.export_survey_action]
+        )
+        file_menu.addSeparator()
+        file_menu.addAction(
+            self._action(self.tr("&Quit"), self.close, QKeySequence.StandardKey.Quit)
+        )
+
+        records = menu.addMenu(self.tr("&Vessel"))
+        self.add_vessel_action = self._action(
+            self.tr("Add &vessel…"), self.add_vessel, QKeySequence.StandardKey.New
+        )
+        self.add_compass_action = self._action(
+            self.tr("Add &compass…"), self.add_compass, "Ctrl+Shift+N"
+        )
+        self.edit_action = self._action(self.tr("&Edit…"), self.edit_selected, "F2")
+        self.delete_action = self._action(
+            self.tr("&Delete…"), self.delete_selected, QKeySequence.StandardKey.Delete
+        )
+        records.addActions(
+            [self.add_vessel_action, self.add_compass_action, self.edit_action, self.delete_action]
+        )
+
+        self.view_menu = menu.addMenu(self.tr("V&iew"))
+        group = QActionGroup(self)
+        self._palette_actions: dict[str, QAction] = {}
+        for name, label, key in (
+            ("day", self.tr("&Day"), "Ctrl+Shift+1"),
+            ("dusk", self.tr("D&usk"), "Ctrl+Shift+2"),
+            ("night", self.tr("&Night"), "Ctrl+Shift+3"),
+        ):
+            action = self._action(label, lambda _=False, n=name: self.set_palette(n), key)
+            action.setCheckable(True)
+            group.addAction(action)
+            self.view_menu.addAction(action)
+            self._palette_actions[name] = action
+        self.view_menu.addSeparator()
+        for index, key in enumerate(("Ctrl+1", "Ctrl+2", "Ctrl+3")):
+            tab = self.tabs.tabText(index).replace("&", "")
+            self.view_menu.addAction(
+                self._action(tab, lambda _=False, i=index: self.tabs.setCurrentIndex(i), key)
+            )
+        self.view_menu.addSeparator()
+
+        tools = menu.addMenu(self.tr("&Tools"))
+        tools.addAction(
+            self._action(
+                self.tr("&Settings…"), self.edit_settings, QKeySequence.StandardKey.Preferences
+            )
+        )
+        help_menu = menu.addMenu(self.tr("&Help"))
+        help_menu.addAction(self._action(self.tr("&About"), self.about))
+
+    def _build_navigator_dock(self) -> None:
+        panel = QWidget()
+        layout = QVBoxLayout(panel)
+        layout.setContentsMargins(4, 4, 4, 4)
+        layout.addWidget(self.navigator, 1)
+        buttons = QHBoxLayout()
+        for action in (
+            self.add_vessel_action,
+            self.add_compass_action,
+            self.edit_action,
+            self.delete_action,
+        ):
+            button = QPushButton(action.text().replace("…", "").replace("&", ""))
+            button.clicked.connect(action.trigger)
+            buttons.addWidget(button)
+        layout.addLayout(buttons)
+        dock = QDockWidget(self.tr("Vessels and compasses"), self)
+        dock.setObjectName("navigatorDock")
+        dock.setWidget(panel)
+        dock.setFeatures(QDockWidget.DockWidgetFeature.DockWidgetMovable)
+        self.addDockWidget(Qt.DockWidgetArea.LeftDockWidgetArea, dock)
+
+    # --- showing -----------------------------------------------------------------------------
+
+    def refresh(self, select: NavigatorItem | None = None) -> None:
+        """Rebuild the navigator from the log and show the selection (or the first vessel)."""
+        self.navigator.show_tree(self.workspace.tree(), select or self.selected)
+
+    def _picked(self, item: NavigatorItem | None) -> None:
+        self.selected = item
+        workspace = self.workspace
+        options = workspace.options()
+        compass_id = item.compass_id if item else None
+        if item is not None and item.kind == "vessel":
+            compasses = workspace.log.compasses(item.vessel_id)
+            compass_id = compasses[0].id if compasses else None
+        context = None
+        if item is not None and item.card_id is not None:
+            context = workspace.card_context(item.card_id)
+        elif compass_id is not None:
+            context = workspace.current_card_context(compass_id)
+        self.context = context
+        heading = ""
+        if item is not None and context is None:
+            vessel = workspace.log.vessel(item.vessel_id)
+            heading = (
+                vessel.name
+                if compass_id is None
+                else f"{vessel.name} — {workspace.log.compass(compass_id).label}"
+            )
+            if compass_id is None:
+                self.card_view.empty.setText(
+                    self.tr("No compass recorded for this vessel yet: add one with “Add compass”.")
+                )
+            else:
+                self.card_view.empty.setText(
+                    self.tr(
+                        "No card yet for this compass. Start a full compensation, or import a card."
+                    )
+                )
+        self.card_view.show_context(context, options, heading=heading)
+        self.history_view.show_history(
+            workspace.history(compass_id) if compass_id is not None else None, options
+        )
+        self.converter.set_context(context, options)
+        self.accuracy_view.set_context(context)
+        has_card = context is not None
+        self.export_card_action.setEnabled(has_card)
+        self.export_survey_action.setEnabled(has_card and context.card.survey_id is not None)  # type: ignore[union-attr]
+        self.add_compass_action.setEnabled(item is not None)
+        self.edit_action.setEnabled(item is not None and item.kind in ("vessel", "compass"))
+        self.delete_action.setEnabled(item is not None and item.kind in ("vessel", "compass"))
+
+    def _step_changed(self, step: int) -> None:
+        self.workspace.log.set_setting(TABLE_STEP, step)
+        self._picked(self.selected)
+
+    def set_palette(self, name: str) -> None:
+        self.palettes.apply(name)
+        self.workspace.log.set_setting(PALETTE, name)
+        self._palette_actions[name].setChecked(True)
+
+    def _busy_changed(self, busy: bool, label: str) -> None:
+        self.busy.setVisible(busy)
+        self.busy.setValue(0)
+        self.busy_label.setText(label if busy else "")
+
+    # --- vessels and compasses ------------------------------------------------------------------
+
+    def _report(self, error: Exception) -> None:
+        QMessageBox.warning(self, self.tr("Not done"), str(error))
+
+    def add_vessel(self) -> None:
+        dialog = VesselDialog(self, title=self.tr("Add vessel"))
+        if dialog.exec():
+            vessel = self.workspace.add_vessel(*dialog.values())
+            self.refresh(NavigatorItem("vessel", vessel.id))  # type: ignore[arg-type]
+
+    def add_compass(self) -> None:
+        if self.selected is None:
+            return
+        dialog = CompassDialog(self, title=self.tr("Add compass"))
+        if dialog.exec():
+            compass = self.workspace.add_compass(self.selected.vessel_id, *dialog.values())
+            self.refresh(NavigatorItem("compass", self.selected.vessel_id, compass.id))
+
+    def edit_selected(self) -> None:
+        item = self.selected
+        if item is None:
+            return
+        if item.kind == "vessel":
+            vessel = self.workspace.log.vessel(item.vessel_id)
+            dialog = VesselDialog(
+                self,
+                name=vessel.name,
+                imo=vessel.imo,
+                call_sign=vessel.call_sign,
+                title=self.tr("Edit vessel"),
+            )
+            if dialog.exec():
+                self.workspace.update_vessel(item.vessel_id, *dialog.values())
+                self.refresh(item)
+        elif item.kind == "compass" and item.compass_id is not None:
+            compass = self.workspace.log.compass(item.compass_id)
+            dialog = CompassDialog(
+                self,
+                position=compass.position,
+                maker=compass.maker,
+                model=compass.model,
+                serial=compass.serial,
+                title=self.tr("Edit compass"),
+            )
+            if dialog.exec():
+                self.workspace.update_compass(item.compass_id, *dialog.values())
+                self.refresh(item)
+
+    def delete_selected(self) -> None:
+        item = self.selected
+        if item is None or item.kind not in ("vessel", "compass"):
+            return
+        try:
+            if item.kind == "vessel":
+                vessel = self.workspace.log.vessel(item.vessel_id)
+                count = self.workspace.vessel_records(item.vessel_id)
+                if confirm_delete(
+                    self, self.tr("the vessel {name}").format(name=vessel.name), count
+                ):
+                    self.workspace.delete_vessel(item.vessel_id, with_records=count.has_records)
+                    self.selected = None
+                    self.refresh()
+            elif item.compass_id is not None:
+                compass = self.workspace.log.compass(item.compass_id)
+                count = self.workspace.compass_records(item.compass_id)
+                if confirm_delete(self, compass.label, count):
+                    self.workspace.delete_compass(item.compass_id, with_records=count.has_records)
+                    self.refresh(NavigatorItem("vessel", item.vessel_id))
+        except (HasRecordsError, RecordNotFoundError, StoreError) as error:
+            self._report(error)
+
+    # --- files ---------------------------------------------------------------------------------
+
+    def import_file(self, path: str | None = None) -> bool:
+        if not path:
+            path, _ = QFileDialog.getOpenFileName(
+                self,
+                self.tr("Import a card or a survey"),
+                "",
+                self.tr("Cards and surveys (*.json);;All files (*)"),
+            )
+            if not path:
+                return False
+        try:
+            result = self.workspace.import_file(path)
+        except (CompassError, StoreError) as error:
+            QMessageBox.warning(
+                self,
+                self.tr("Not imported"),
+                self.tr("{error}\n\nNothing was changed in the compass log.").format(error=error),
+            )
+            return False
+        if result.card is not None:
+            self.refresh(NavigatorItem("card", result.vessel.id, result.compass.id, result.card.id))  # type: ignore[arg-type]
+            message = self.tr("Card of {date} added to {vessel}, {compass}.").format(
+                date=result.card.issued.isoformat(),
+                vessel=result.vessel.name,
+                compass=result.compass.label,
+            )
+        else:
+            self.refresh(NavigatorItem("compass", result.vessel.id, result.compass.id))  # type: ignore[arg-type]
+            message = self.tr("Survey added to {vessel}, {compass}.").format(
+                vessel=result.vessel.name, compass=result.compass.label
+            )
+        self.statusBar().showMessage(message, 10000)
+        return True
+
+    def export_card(self, path: str | None = None) -> bool:
+        if self.context is None or self.context.card.id is None:
+            return False
+        if not path:
+            suggested = str(
+                Path.home() / self.workspace.suggested_card_filename(self.context.card.id)
+            )
+            path, _ = QFileDialog.getSaveFileName(
+                self, self.tr("Export the card"), suggested, self.tr("Cards (*.json)")
+            )
+            if not path:
+                return False
+        try:
+            self.workspace.export_card(self.context.card.id, path)
+        except OSError as error:
+            self._report(error)
+            return False
+        self.statusBar().showMessage(self.tr("Card exported to {path}").format(path=path), 10000)
+        return True
+
+    def export_survey(self, path: str | None = None) -> bool:
+        if self.context is None or self.context.card.survey_id is None:
+            return False
+        if not path:
+            suggested = str(
+                Path.home()
+                / self.workspace.suggested_card_filename(self.context.card.id).replace(
+                    "card-", "survey-"
+                )
+            )  # type: ignore[arg-type]
+            path, _ = QFileDialog.getSaveFileName(
+                self, self.tr("Export the survey"), suggested, self.tr("Surveys (*.json)")
+            )
+            if not path:
+                return False
+        try:
+            self.workspace.export_survey(self.context.card.survey_id, path)
+        except OSError as error:
+            self._report(error)
+            return False
+        self.statusBar().showMessage(self.tr("Survey exported to {path}").format(path=path), 10000)
+        return True
+
+    # --- settings and the rest ----------------------------------------------------------------
+
+    def edit_settings(self) -> None:
+        log = self.workspace.log
+        dialog = SettingsDialog({s.key: log.setting(s) for s in ALL_SETTINGS}, self)
+        if dialog.exec():
+            by_key = {s.key: s for s in ALL_SETTINGS}
+            for key, value in dialog.values().items():
+                try:
+                    log.set_setting(by_key[key], value)
+                except ValueError as error:
+                    self._report(error)
+            self._picked(self.selected)
+
+    def about(self) -> None:
+        QMessageBox.about(
+            self,
+            self.tr("About"),
+            self.tr(
+                "<b>Compass deviation</b> {version}<br>Exact deviation model, swings on any headings, λ from the deflector, "
+                "and E. M. Lushnikov's single-heading update of B and C.<br>Deviation is easterly positive."
+            ).format(version=__version__),
+        )
+
+    def closeEvent(self, event: QCloseEvent) -> None:  # noqa: N802 - Qt's name
+        self.tasks.wait(10000)
+        super().closeEvent(event)

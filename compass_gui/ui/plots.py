@@ -1,0 +1,261 @@
+"""The interactive plots: the deviation curve of a card, and a compass's history.
+
+Views take model objects (a card context, a card history) and redraw when
+given new ones or when the palette changes. The numbers come from the core.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+
+import numpy as np
+import pyqtgraph as pg
+from PySide6.QtCore import QCoreApplication, Qt
+from PySide6.QtGui import QColor, QFont
+
+from compass_gui.core.history import CardHistory
+from compass_gui.survey.workspace import CardContext
+from compass_gui.ui.palettes import Colours, PaletteManager
+
+__all__ = ["DeviationPlot", "HistoryPlot", "colour_legend", "style_axes", "timestamp"]
+
+pg.setConfigOptions(antialias=True)
+_CURVE_HEADINGS = np.arange(0.0, 360.5, 1.0)
+_HEADING_TICKS = [[(h, f"{h % 360:03d}") for h in range(0, 361, 45)]]
+
+
+def _tr(text: str) -> str:
+    return QCoreApplication.translate("plots", text)
+
+
+def timestamp(day: dt.date) -> float:
+    """Seconds since the epoch at noon of the day (DST never moves a card to another day)."""
+    return dt.datetime.combine(day, dt.time(12, 0)).timestamp()
+
+
+def colour_legend(legend: pg.LegendItem | None, colour: str) -> None:
+    """Recolour a legend's labels (pyqtgraph sets the colour but does not redraw them)."""
+    if legend is None:
+        return
+    legend.setLabelTextColor(colour)
+    for _, label in legend.items:
+        label.setText(label.text)
+
+
+def style_axes(plot: pg.PlotItem, colours: Colours) -> None:
+    for name in ("left", "bottom", "right", "top"):
+        axis = plot.getAxis(name)
+        axis.setPen(pg.mkPen(colours.plot_foreground))
+        axis.setTextPen(pg.mkPen(colours.plot_foreground))
+    plot.showGrid(x=True, y=True, alpha=colours.grid_alpha)
+
+
+class DeviationPlot(pg.PlotWidget):
+    """δ against compass heading from the exact model, with the observed points and their residuals."""
+
+    def __init__(self, palettes: PaletteManager, parent: object = None) -> None:
+        super().__init__(parent)
+        self._palettes = palettes
+        self._context: CardContext | None = None
+        self._tolerance = 3.0
+        plot = self.getPlotItem()
+        plot.setLabel("bottom", _tr("Compass heading"), units="°")
+        plot.setLabel("left", _tr("Deviation, easterly +"), units="°")
+        plot.getAxis("bottom").setTicks(_HEADING_TICKS)
+        plot.setXRange(0, 360, padding=0.02)
+        plot.setMenuEnabled(False)
+        plot.hideButtons()
+        self.setMinimumHeight(220)
+        self.curve = plot.plot([], [])
+        self.points = pg.ScatterPlotItem(size=8)
+        self.residuals = pg.PlotDataItem([], [], connect="pairs")
+        plot.addItem(self.residuals)
+        plot.addItem(self.points)
+        self._zero = pg.InfiniteLine(pos=0.0, angle=0)
+        plot.addItem(self._zero)
+        self._bands = [pg.InfiniteLine(pos=sign * self._tolerance, angle=0) for sign in (1, -1)]
+        for band in self._bands:
+            plot.addItem(band)
+        palettes.changed.connect(self._restyle)
+        self._restyle(palettes.colours)
+
+    def show_card(self, context: CardContext | None, tolerance_deg: float = 3.0) -> None:
+        self._context = context
+        self._tolerance = tolerance_deg
+        self._redraw()
+
+    def _restyle(self, colours: Colours) -> None:
+        self.setBackground(colours.plot_background)
+        style_axes(self.getPlotItem(), colours)
+        self._zero.setPen(pg.mkPen(colours.plot_foreground, width=1))
+        for band in self._bands:
+            band.setPen(pg.mkPen(colours.warning, width=1, style=Qt.PenStyle.DashLine))
+        self._redraw()
+
+    def _redraw(self) -> None:
+        colours = self._palettes.colours
+        context = self._context
+        for sign, band in zip((1, -1), self._bands, strict=True):
+            band.setPos(sign * self._tolerance)
+        if context is None:
+            self.curve.setData([], [])
+            self.points.setData([], [])
+            self.residuals.setData([], [])
+            return
+        deviation, _ = context.model.deviation_by_compass(_CURVE_HEADINGS)
+        self.curve.setData(_CURVE_HEADINGS, deviation, pen=pg.mkPen(colours.curve, width=2))
+        observed = [o for o in context.observations if o.deviation_deg is not None]
+        if observed:
+            x = np.array([o.compass_deg for o in observed])
+            y = np.array([o.deviation_deg for o in observed])
+            fitted, _ = context.model.deviation_by_compass(x)
+            self.points.setData(
+                x, y, brush=pg.mkBrush(colours.points), pen=pg.mkPen(colours.points)
+            )
+            self.residuals.setData(
+                np.repeat(x, 2),
+                np.column_stack([fitted, y]).ravel(),
+                pen=pg.mkPen(colours.residual, width=2),
+            )
+        else:
+            self.points.setData([], [])
+            self.residuals.setData([], [])
+        span = max(float(np.max(np.abs(deviation))), self._tolerance, 1.0) * 1.15
+        self.getPlotItem().setYRange(-span, span, padding=0)
+
+
+class HistoryPlot(pg.GraphicsLayoutWidget):
+    """B and C (and A, D, E) of every card over time, λ below; drift and age marked."""
+
+    NAMES = ("A", "B", "C", "D", "E")
+
+    def __init__(self, palettes: PaletteManager, parent: object = None) -> None:
+        super().__init__(parent)
+        self._palettes = palettes
+        self._history: CardHistory | None = None
+        self.coefficients = self.addPlot(row=0, col=0, axisItems={"bottom": pg.DateAxisItem()})
+        self.coefficients.setLabel("left", _tr("Coefficient"), units="°")
+        self.coefficients.addLegend(offset=(10, 10))
+        self.lam = self.addPlot(row=1, col=0, axisItems={"bottom": pg.DateAxisItem()})
+        self.lam.setLabel("left", "λ")
+        self.lam.setXLink(self.coefficients)
+        self.ci.layout.setRowStretchFactor(0, 3)
+        self.ci.layout.setRowStretchFactor(1, 1)
+        for plot in (self.coefficients, self.lam):
+            plot.setMenuEnabled(False)
+            plot.hideButtons()
+        self.series: dict[str, pg.PlotDataItem] = {}
+        for name in (*self.NAMES, "lambda"):
+            target = self.lam if name == "lambda" else self.coefficients
+            self.series[name] = target.plot(
+                [], [], name=name if name != "lambda" else None, symbol="o", symbolSize=7
+            )
+        self.found = pg.ScatterPlotItem(size=10, symbol="t")
+        self.found_links = pg.PlotDataItem([], [], connect="pairs")
+        self.drift = pg.ScatterPlotItem(size=16, symbol="o")
+        for item in (self.found_links, self.found, self.drift):
+            self.coefficients.addItem(item)
+        self.today_line = pg.InfiniteLine(angle=90)
+        self.old_region = pg.LinearRegionItem(movable=False)
+        self.coefficients.addItem(self.old_region)
+        self.coefficients.addItem(self.today_line)
+        self.age_label = pg.TextItem(anchor=(1, 0))
+        self.age_label.setFont(QFont(self.font().family(), 10))
+        self.coefficients.addItem(self.age_label, ignoreBounds=True)
+        palettes.changed.connect(self._restyle)
+        self._restyle(palettes.colours)
+
+    def show_history(self, history: CardHistory | None) -> None:
+        self._history = history
+        self._redraw()
+
+    def point_count(self, name: str) -> int:
+        """How many points the series shows (one per card)."""
+        x, _ = self.series[name].getData()
+        return 0 if x is None else len(x)
+
+    def _restyle(self, colours: Colours) -> None:
+        self.setBackground(colours.plot_background)
+        for plot in (self.coefficients, self.lam):
+            style_axes(plot, colours)
+        self.today_line.setPen(pg.mkPen(colours.plot_foreground, style=Qt.PenStyle.DotLine))
+        warning = QColor(colours.warning)
+        warning.setAlpha(40)
+        self.old_region.setBrush(pg.mkBrush(warning))
+        for line in self.old_region.lines:
+            line.setPen(pg.mkPen(None))
+        self.age_label.setColor(colours.warning)
+        colour_legend(self.coefficients.legend, colours.plot_foreground)
+        self._redraw()
+
+    def _redraw(self) -> None:
+        colours = self._palettes.colours
+        history = self._history
+        if history is None or not history.points:
+            for item in self.series.values():
+                item.setData([], [])
+            for scatter in (self.found, self.drift):
+                scatter.setData([], [])
+            self.found_links.setData([], [])
+            self.old_region.hide()
+            self.age_label.setText("")
+            return
+        for index, name in enumerate((*self.NAMES, "lambda")):
+            data = history.series(name)
+            colour = colours.series[index]
+            width = 3 if name in ("B", "C") else 1
+            self.series[name].setData(
+                [timestamp(day) for day, _ in data],
+                [value for _, value in data],
+                pen=pg.mkPen(colour, width=width),
+                symbolBrush=pg.mkBrush(colour),
+                symbolPen=pg.mkPen(colour),
+            )
+        found_x, found_y, links_x, links_y, drift_x, drift_y = [], [], [], [], [], []
+        for point in history.points:
+            x = timestamp(point.card.issued)
+            if point.found_deg is not None:
+                for name, value in point.found_deg.items():
+                    found_x.append(x)
+                    found_y.append(value)
+                    links_x += [x, x]
+                    links_y += [point.coefficients_deg[name], value]
+            for name in point.drifted:
+                drift_x.append(x)
+                drift_y.append(
+                    point.found_deg[name]
+                    if point.found_deg and name in point.found_deg
+                    else point.coefficients_deg[name]
+                )
+        self.found.setData(
+            found_x,
+            found_y,
+            brush=pg.mkBrush(None),
+            pen=pg.mkPen(colours.plot_foreground, width=1.5),
+        )
+        self.found_links.setData(
+            links_x, links_y, pen=pg.mkPen(colours.plot_foreground, style=Qt.PenStyle.DashLine)
+        )
+        self.drift.setData(
+            drift_x, drift_y, brush=pg.mkBrush(None), pen=pg.mkPen(colours.warning, width=2.5)
+        )
+        today = timestamp(history.today)
+        self.today_line.setPos(today)
+        current = history.current
+        assert current is not None
+        limit = current.card.issued + dt.timedelta(days=history.age_limit_days)
+        if current.card.valid_until is not None:
+            limit = min(limit, current.card.valid_until)
+        if history.is_old:
+            self.old_region.setRegion((timestamp(limit), today))
+            self.old_region.show()
+            self.age_label.setText(_tr("card {days} days old").format(days=history.age_days))
+        else:
+            self.old_region.hide()
+            self.age_label.setText("")
+        first = timestamp(history.points[0].card.issued)
+        margin = max((today - first) * 0.06, 86400.0 * 20)
+        self.coefficients.setXRange(first - margin, today + margin, padding=0)
+        values = [v for p in history.points for v in p.coefficients_deg.values()] + found_y
+        top = max(values) if values else 1.0
+        self.age_label.setPos(today, top)
