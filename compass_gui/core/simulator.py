@@ -91,6 +91,52 @@ class Ship:
         """
         return replace(self, P=self.P + dP, Q=self.Q + dQ, a=self.a + da, e=self.e + de)
 
+    def with_spheres(self, strength: float) -> Ship:
+        """The same ship with soft-iron spheres athwartships added (strength > 0 moves them closer).
+
+        A sphere on the athwartship line adds its induced field along y at the
+        compass and opposes the field along x: e grows and a falls by the same
+        amount, so D = (a − e)/2λ falls and λ stays.
+        """
+        return self.with_correctors(da=-strength, de=strength)
+
+    def turn_corrector_until(
+        self, corrector: str, magnetic_deg: float, deviation_deg: float
+    ) -> Ship:
+        """The adjuster's hand: move one corrector until the deviation on a magnetic heading is as wanted.
+
+        ``corrector`` is ``"B"`` (fore-and-aft magnets: P), ``"C"`` (athwartship
+        magnets: Q) or ``"D"`` (the spheres). Solved by bisection on the physics.
+        """
+        scale = self.lam * self.H
+        moves = {
+            "B": lambda amount: self.with_correctors(dP=amount * scale),
+            "C": lambda amount: self.with_correctors(dQ=amount * scale),
+            "D": lambda amount: self.with_spheres(amount),
+        }
+        if corrector not in moves:
+            raise ValueError(f"no corrector {corrector!r}")
+        move = moves[corrector]
+
+        def miss(amount: float) -> float:
+            return (
+                float(move(amount).readings_by_magnetic(np.array([magnetic_deg])).deviation_deg[0])
+                - deviation_deg
+            )
+
+        low, high = -0.5, 0.5
+        f_low, f_high = miss(low), miss(high)
+        if f_low * f_high > 0:
+            raise ValueError("this corrector cannot bring the deviation there")
+        for _ in range(80):
+            middle = 0.5 * (low + high)
+            f_middle = miss(middle)
+            if (f_middle < 0) == (f_low < 0):
+                low, f_low = middle, f_middle
+            else:
+                high = middle
+        return move(0.5 * (low + high))
+
     def at_place(self, H: float, Z: float) -> Ship:
         """The same ship where the earth's field is (H, Z)."""
         return replace(self, H=H, Z=Z)
@@ -193,6 +239,45 @@ class Ship:
         return (0.5 * (low + high)).reshape(np.shape(compass_rad))
 
     # --- ships for tests and practice -----------------------------------------
+
+    @classmethod
+    def example(cls, name: str) -> Ship:
+        """A named example ship.
+
+        ``"compensated"``: residual deviations within 2°, λ 0.88 (as after a good
+        compensation). ``"new building"``: B 8°, C −6°, D 3° before any correction.
+        """
+        if name == "compensated":
+            return cls(
+                a=-0.09,
+                b=0.004,
+                c=0.011,
+                d=0.007,
+                e=-0.15,
+                f=-0.008,
+                P=0.35,
+                Q=-0.25,
+                H=19.0,
+                Z=45.0,
+                deflector_scale=2.2,
+            )
+        if name == "new building":
+            a, e, c, f, H, Z = -0.12, -0.2, 0.02, -0.012, 18.0, 45.0
+            lam_h = (1.0 + (a + e) / 2.0) * H
+            return cls(
+                a=a,
+                b=0.005,
+                c=c,
+                d=0.008,
+                e=e,
+                f=f,
+                P=math.radians(8.0) * lam_h - c * Z,
+                Q=math.radians(-6.0) * lam_h - f * Z,
+                H=H,
+                Z=Z,
+                deflector_scale=2.0,
+            )
+        raise ValueError(f"no example ship {name!r}; try 'compensated' or 'new building'")
 
     @classmethod
     def random(cls, rng: np.random.Generator, *, compensated: bool = True) -> Ship:

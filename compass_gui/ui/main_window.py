@@ -26,6 +26,7 @@ from PySide6.QtWidgets import (
 
 from compass_gui import __version__
 from compass_gui.core.errors import CompassError
+from compass_gui.core.records import Card
 from compass_gui.store import HasRecordsError, RecordNotFoundError, StoreError
 from compass_gui.store.settings import ALL_SETTINGS, PALETTE, TABLE_STEP
 from compass_gui.survey.workspace import CardContext, Workspace
@@ -37,6 +38,8 @@ from compass_gui.ui.history_view import HistoryView
 from compass_gui.ui.navigator import Navigator, NavigatorItem
 from compass_gui.ui.palettes import PaletteManager
 from compass_gui.ui.tasks import TaskRunner
+from compass_gui.ui.wizards import open_wizard
+from compass_gui.ui.wizards.common import FlowWizard
 
 __all__ = ["MainWindow"]
 
@@ -51,6 +54,8 @@ class MainWindow(QMainWindow):
         self.tasks = TaskRunner(self)
         self.context: CardContext | None = None
         self.selected: NavigatorItem | None = None
+        self.wizard: FlowWizard | None = None
+        self._compass_id: int | None = None
         self.setWindowTitle(self.tr("Compass deviation — compass log"))
         self.resize(1360, 860)
 
@@ -143,6 +148,22 @@ class MainWindow(QMainWindow):
         records.addActions(
             [self.add_vessel_action, self.add_compass_action, self.edit_action, self.delete_action]
         )
+
+        procedures = menu.addMenu(self.tr("&Compass"))
+        self.full_action = self._action(
+            self.tr("&Full compensation…"), lambda: self.start_wizard("full"), "Ctrl+Shift+F"
+        )
+        self.lambda_action = self._action(
+            self.tr("&λ from the deflector…"), lambda: self.start_wizard("lambda"), "Ctrl+Shift+L"
+        )
+        self.update_action = self._action(
+            self.tr("&Single-heading update…"), lambda: self.start_wizard("update"), "Ctrl+Shift+U"
+        )
+        procedures.addActions([self.full_action, self.lambda_action, self.update_action])
+        toolbar = self.addToolBar(self.tr("Procedures"))
+        toolbar.setObjectName("procedures")
+        toolbar.setMovable(False)
+        toolbar.addActions([self.full_action, self.lambda_action, self.update_action])
 
         self.view_menu = menu.addMenu(self.tr("V&iew"))
         group = QActionGroup(self)
@@ -245,6 +266,9 @@ class MainWindow(QMainWindow):
         self.export_survey_action.setEnabled(has_card and context.card.survey_id is not None)  # type: ignore[union-attr]
         self.add_compass_action.setEnabled(item is not None)
         self.edit_action.setEnabled(item is not None and item.kind in ("vessel", "compass"))
+        for action in (self.full_action, self.lambda_action, self.update_action):
+            action.setEnabled(compass_id is not None)
+        self._compass_id = compass_id
         self.delete_action.setEnabled(item is not None and item.kind in ("vessel", "compass"))
 
     def _step_changed(self, step: int) -> None:
@@ -411,6 +435,27 @@ class MainWindow(QMainWindow):
             return False
         self.statusBar().showMessage(self.tr("Survey exported to {path}").format(path=path), 10000)
         return True
+
+    # --- the procedures --------------------------------------------------------------------------
+
+    def start_wizard(self, kind: str) -> FlowWizard | None:
+        """Open a procedure's wizard for the selected compass."""
+        compass_id = self._compass_id
+        if compass_id is None:
+            return None
+        wizard = open_wizard(kind, self.workspace.log, compass_id, self.palettes, self)
+        if wizard is not None:
+            self.wizard = wizard
+            wizard.card_made.connect(self._card_made)
+            wizard.finished.connect(lambda _: self.refresh())
+        return wizard
+
+    def _card_made(self, card: Card) -> None:
+        compass = self.workspace.log.compass(card.compass_id)  # type: ignore[arg-type]
+        self.refresh(NavigatorItem("card", compass.vessel_id, compass.id, card.id))  # type: ignore[arg-type]
+        self.statusBar().showMessage(
+            self.tr("New card issued on {date}.").format(date=card.issued.isoformat()), 10000
+        )
 
     # --- settings and the rest ----------------------------------------------------------------
 

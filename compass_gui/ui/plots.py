@@ -7,6 +7,7 @@ given new ones or when the palette changes. The numbers come from the core.
 from __future__ import annotations
 
 import datetime as dt
+from collections.abc import Sequence
 
 import numpy as np
 import pyqtgraph as pg
@@ -14,6 +15,8 @@ from PySide6.QtCore import QCoreApplication, Qt
 from PySide6.QtGui import QColor, QFont
 
 from compass_gui.core.history import CardHistory
+from compass_gui.core.model import DeviationModel
+from compass_gui.core.swing import Observation
 from compass_gui.survey.workspace import CardContext
 from compass_gui.ui.palettes import Colours, PaletteManager
 
@@ -56,7 +59,9 @@ class DeviationPlot(pg.PlotWidget):
     def __init__(self, palettes: PaletteManager, parent: object = None) -> None:
         super().__init__(parent)
         self._palettes = palettes
-        self._context: CardContext | None = None
+        self._model: DeviationModel | None = None
+        self._second: DeviationModel | None = None
+        self._observations: tuple[Observation, ...] = ()
         self._tolerance = 3.0
         plot = self.getPlotItem()
         plot.setLabel("bottom", _tr("Compass heading"), units="°")
@@ -67,6 +72,7 @@ class DeviationPlot(pg.PlotWidget):
         plot.hideButtons()
         self.setMinimumHeight(220)
         self.curve = plot.plot([], [])
+        self.second_curve = plot.plot([], [])
         self.points = pg.ScatterPlotItem(size=8)
         self.residuals = pg.PlotDataItem([], [], connect="pairs")
         plot.addItem(self.residuals)
@@ -80,7 +86,24 @@ class DeviationPlot(pg.PlotWidget):
         self._restyle(palettes.colours)
 
     def show_card(self, context: CardContext | None, tolerance_deg: float = 3.0) -> None:
-        self._context = context
+        self.show_curve(
+            context.model if context else None,
+            context.observations if context else (),
+            tolerance_deg,
+        )
+
+    def show_curve(
+        self,
+        model: DeviationModel | None,
+        observations: Sequence[Observation] = (),
+        tolerance_deg: float = 3.0,
+        *,
+        second: DeviationModel | None = None,
+    ) -> None:
+        """The curve of ``model`` with the observed points (and a second curve to compare, dashed)."""
+        self._model = model
+        self._observations = tuple(observations)
+        self._second = second
         self._tolerance = tolerance_deg
         self._redraw()
 
@@ -94,21 +117,30 @@ class DeviationPlot(pg.PlotWidget):
 
     def _redraw(self) -> None:
         colours = self._palettes.colours
-        context = self._context
+        model = self._model
         for sign, band in zip((1, -1), self._bands, strict=True):
             band.setPos(sign * self._tolerance)
-        if context is None:
-            self.curve.setData([], [])
-            self.points.setData([], [])
-            self.residuals.setData([], [])
+        if model is None:
+            for item in (self.curve, self.second_curve, self.points, self.residuals):
+                item.setData([], [])
             return
-        deviation, _ = context.model.deviation_by_compass(_CURVE_HEADINGS)
+        deviation, _ = model.deviation_by_compass(_CURVE_HEADINGS)
         self.curve.setData(_CURVE_HEADINGS, deviation, pen=pg.mkPen(colours.curve, width=2))
-        observed = [o for o in context.observations if o.deviation_deg is not None]
+        if self._second is not None:
+            other, _ = self._second.deviation_by_compass(_CURVE_HEADINGS)
+            self.second_curve.setData(
+                _CURVE_HEADINGS,
+                other,
+                pen=pg.mkPen(colours.residual, width=2, style=Qt.PenStyle.DashLine),
+            )
+            deviation = np.concatenate([deviation, other])
+        else:
+            self.second_curve.setData([], [])
+        observed = [o for o in self._observations if o.deviation_deg is not None]
         if observed:
             x = np.array([o.compass_deg for o in observed])
             y = np.array([o.deviation_deg for o in observed])
-            fitted, _ = context.model.deviation_by_compass(x)
+            fitted, _ = model.deviation_by_compass(x)
             self.points.setData(
                 x, y, brush=pg.mkBrush(colours.points), pen=pg.mkPen(colours.points)
             )
@@ -138,6 +170,7 @@ class HistoryPlot(pg.GraphicsLayoutWidget):
         self.coefficients.addLegend(offset=(10, 10))
         self.lam = self.addPlot(row=1, col=0, axisItems={"bottom": pg.DateAxisItem()})
         self.lam.setLabel("left", "λ")
+        self.lam.getAxis("left").enableAutoSIPrefix(False)
         self.lam.setXLink(self.coefficients)
         self.ci.layout.setRowStretchFactor(0, 3)
         self.ci.layout.setRowStretchFactor(1, 1)

@@ -31,6 +31,192 @@ def settle(milliseconds: int = 150) -> None:
     loop.exec()
 
 
+def wizard_screenshots(window) -> list[Path]:  # type: ignore[no-untyped-def]
+    """Key pages of the three wizards, filled with readings of a simulated ship."""
+    import math
+
+    import numpy as np
+
+    from compass_gui.core import Ship
+    from compass_gui.core.records import Compass, MagnetSet, Vessel
+    from compass_gui.survey.demo import _demo_ship
+    from compass_gui.survey.entries import ObservationEntry
+    from compass_gui.survey.full import AIRY_SEQUENCE, CHECKLIST, FullCompensationFlow
+    from compass_gui.survey.shielding_flow import LambdaFlow
+    from compass_gui.survey.update import UpdateFlow
+    from compass_gui.ui.wizards import FLOWS
+
+    log = window.workspace.log
+    shots: list[Path] = []
+
+    def grab(flow, name: str) -> None:  # type: ignore[no-untyped-def]
+        wizard = FLOWS[flow.KIND][1](flow, window.palettes, window)
+        wizard.show()
+        settle(250)
+        path = HERE / f"{name}.png"
+        wizard.grab().save(str(path))
+        shots.append(path)
+        wizard.close()
+        settle(50)
+
+    # the single-heading update on the demonstration compass, after a storm
+    demo_compass = [c for v in log.vessels() if v.demo for c in log.compasses(v.id)][0]
+    ship = _demo_ship()
+    storm = ship.with_correctors(
+        dP=math.radians(1.9) * ship.lam * ship.H, dQ=math.radians(-1.3) * ship.lam * ship.H
+    )
+    reading = storm.readings_by_compass(np.array([63.0]))
+    flow = UpdateFlow.start(log, demo_compass.id)
+    flow.set_field("observer", "Second officer")
+    flow.set_field("place", "Leading line 070°, outer port")
+    flow.leave("start")
+    flow.set_field("shore_readings", f"{reading.shore_force:.1f} {reading.shore_force + 0.1:.1f}")
+    flow.leave("shore")
+    bearing = 70.0 - 2.5 - float(reading.deviation_deg[0])
+    flow.set_entry(
+        "update",
+        ObservationEntry(
+            "transit",
+            {
+                "compass": "063",
+                "true_bearing": "070.0",
+                "variation": "2.5E",
+                "compass_bearing": f"{bearing:.1f}",
+                "readings": f"{reading.force[0]:.1f} {reading.force[0] + 0.1:.1f}",
+            },
+        ),
+    )
+    grab(flow, "wizard-update-observation")
+    flow.leave("observation")
+    grab(flow, "wizard-update-result")
+    flow.leave("result")
+    grab(flow, "wizard-update-adjust")
+    flow.abandon()
+
+    # full compensation of a new compass: Airy's sequence under way, then the fit
+    vessel = log.add_vessel(Vessel("MV Example Trader", "9074729", "SXYZ"))
+    compass = log.add_compass(Compass(vessel.id, "standard", "Example", "E-165", "4711"))
+    lam_h = (1 + (-0.12 - 0.2) / 2) * 18.0
+    ship = Ship(
+        a=-0.12,
+        b=0.005,
+        c=0.02,
+        d=0.008,
+        e=-0.2,
+        f=-0.012,
+        P=math.radians(8.0) * lam_h - 0.9,
+        Q=math.radians(-6.0) * lam_h + 0.54,
+        H=18.0,
+        Z=45.0,
+        deflector_scale=2.0,
+    )
+    full = FullCompensationFlow.start(log, compass.id)
+    full.set_field("observer", "A. Adjuster")
+    full.leave("start")
+    for key, _ in CHECKLIST:
+        full.tick(key)
+    full.leave("checklist")
+    for index, step in enumerate(AIRY_SEQUENCE[:3]):
+        r = ship.readings_by_magnetic(np.array([step.magnetic_deg]))
+        full.set_entry(
+            "airy",
+            ObservationEntry(
+                "direct",
+                {"compass": f"{r.compass_deg[0]:.1f}", "deviation": f"{r.deviation_deg[0]:.1f}"},
+            ),
+        )
+        instruction = full.observe_airy()
+        if index == 2:
+            break
+        wanted = step.magnetic_deg - instruction.target_compass_deg
+        ship = ship.turn_corrector_until(
+            step.coefficient, step.magnetic_deg, (wanted + 180) % 360 - 180
+        )
+        key = "c_magnets" if step.coefficient == "C" else "b_magnets"
+        full.confirm_airy(
+            {key: MagnetSet(2, "10 cm", "tray 3", instruction.advice.strengthen).as_dict()}
+        )
+    grab(full, "wizard-full-airy")
+    for step in AIRY_SEQUENCE[2:]:
+        if full.pending_instruction() is None:
+            r = ship.readings_by_magnetic(np.array([step.magnetic_deg]))
+            full.set_entry(
+                "airy",
+                ObservationEntry(
+                    "direct",
+                    {
+                        "compass": f"{r.compass_deg[0]:.1f}",
+                        "deviation": f"{r.deviation_deg[0]:.1f}",
+                    },
+                ),
+            )
+            full.observe_airy()
+        instruction = full.pending_instruction()
+        wanted = step.magnetic_deg - instruction.target_compass_deg
+        ship = ship.turn_corrector_until(
+            step.coefficient, step.magnetic_deg, (wanted + 180) % 360 - 180
+        )
+        key = {"B": "b_magnets", "C": "c_magnets", "D": "spheres"}[step.coefficient]
+        full.confirm_airy(
+            {
+                key: "2 × 12 cm, 30 cm"
+                if key == "spheres"
+                else MagnetSet(2, "10 cm", "tray 3", instruction.advice.strengthen).as_dict()
+            }
+        )
+    full.leave("airy")
+    full.set_field("shore_entry", f"{ship.shore_force():.1f}")
+    full.leave("shore")
+    rng = np.random.default_rng(7)
+    for heading in (0, 45, 90, 135, 180, 225, 270, 315, 20, 200):
+        r = ship.readings_by_compass(
+            np.array([float(heading)]), deviation_noise_deg=0.15, force_noise_rel=0.002, rng=rng
+        )
+        full.set_entry(
+            "swing",
+            ObservationEntry(
+                "direct",
+                {
+                    "compass": f"{heading:03d}",
+                    "deviation": f"{r.deviation_deg[0]:.1f}",
+                    "readings": f"{r.force[0]:.1f}",
+                },
+            ),
+        )
+        full.add_swing()
+    grab(full, "wizard-full-swing")
+    full.leave("swing")
+    grab(full, "wizard-full-fit")
+    full.abandon()
+
+    # λ from the deflector on the demonstration compass
+    ship = _demo_ship()
+    lam_flow = LambdaFlow.start(log, demo_compass.id)
+    lam_flow.set_field("observer", "Chief officer")
+    lam_flow.leave("start")
+    for reading_value in (
+        ship.shore_force() * 1.001,
+        ship.shore_force() * 0.998,
+        ship.shore_force(),
+    ):
+        lam_flow.set_field("shore_entry", f"{reading_value:.1f}")
+        lam_flow.add_shore()
+    lam_flow.leave("shore")
+    r = ship.readings_by_compass(np.arange(0.0, 360.0, 45.0), force_noise_rel=0.002, rng=rng)
+    for k in range(8):
+        lam_flow.set_entry(
+            "ship",
+            ObservationEntry(
+                "direct", {"compass": f"{r.compass_deg[k]:03.0f}", "readings": f"{r.force[k]:.1f}"}
+            ),
+        )
+        lam_flow.add_ship()
+    lam_flow.leave("ship")
+    grab(lam_flow, "wizard-lambda-result")
+    lam_flow.abandon()
+    return shots
+
+
 def main() -> int:
     app = QApplication.instance() or QApplication(sys.argv[:1])
     app.setStyle("Fusion")
@@ -65,6 +251,7 @@ def main() -> int:
         loop.exec()
         shoot("accuracy-day")
         window.tabs.setCurrentWidget(window.card_view)
+        shots += wizard_screenshots(window)
         window.close()
         window.workspace.log.close()
     for path in shots:

@@ -1,0 +1,66 @@
+"""Which corrector changes which coefficient, and which way to move it.
+
+Signs follow from Poisson's equations: B grows with a force towards the bow
+at the compass, C with a force to starboard. A corrector magnet below the
+compass makes, at the compass, a field opposite to its own direction: laid
+red end forward it pushes towards the stern (reducing B); laid red end to
+starboard it pushes to port (reducing C). Hence the old rule: easterly
+deviation on east (+B) is corrected with red ends forward. The soft-iron
+spheres athwartships reduce a positive D, more so the closer they are.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+__all__ = ["CORRECTOR_NAMES", "Advice", "advice"]
+
+CORRECTOR_NAMES = {"B": "fore-and-aft magnets", "C": "athwartship magnets", "D": "spheres"}
+_REDUCING_RED_END = {"B": "forward", "C": "starboard"}
+_INCREASING_RED_END = {"B": "aft", "C": "port"}
+
+
+@dataclass(frozen=True)
+class Advice:
+    """How to change one coefficient by ``change_deg`` (negative: reduce it)."""
+
+    coefficient: str  # "B", "C" or "D"
+    change_deg: float
+    corrector: str  # "fore-and-aft magnets", …
+    strengthen: str  # for magnets: the red-end direction whose effect must grow
+    weaken: str  # … or the one whose effect must shrink
+    spheres: str = ""  # for D: "closer" or "apart"
+
+    @property
+    def negligible(self) -> bool:
+        return abs(self.change_deg) < 0.05
+
+    def describe(self) -> str:
+        """The advice in plain English (the application shows a translated form)."""
+        amount = f"{abs(self.change_deg):.1f}°"
+        verb = "reduce" if self.change_deg < 0 else "increase"
+        if self.coefficient == "D":
+            return f"{verb} D by {amount}: move the spheres {self.spheres} the compass"
+        return (
+            f"{verb} {self.coefficient} by {amount}: strengthen the {self.corrector} laid red end "
+            f"{self.strengthen} (raise them or add one), or weaken those laid red end {self.weaken}; "
+            f"on a corrector with a scale in degrees, {'lower' if self.change_deg < 0 else 'raise'} its reading by {amount}"
+        )
+
+
+def advice(coefficient: str, change_deg: float) -> Advice:
+    """How to move the corrector of ``coefficient`` ("B", "C" or "D") to change it by ``change_deg``."""
+    if coefficient == "D":
+        return Advice(
+            "D",
+            change_deg,
+            CORRECTOR_NAMES["D"],
+            "",
+            "",
+            "closer to" if change_deg < 0 else "away from",
+        )
+    if coefficient not in _REDUCING_RED_END:
+        raise ValueError(f"no corrector for coefficient {coefficient!r}")
+    reducing, increasing = _REDUCING_RED_END[coefficient], _INCREASING_RED_END[coefficient]
+    strengthen, weaken = (reducing, increasing) if change_deg < 0 else (increasing, reducing)
+    return Advice(coefficient, change_deg, CORRECTOR_NAMES[coefficient], strengthen, weaken)

@@ -1,0 +1,254 @@
+"""What every procedure shares: a survey in the log, its pages, and never losing a reading.
+
+A flow is a plain object that a wizard shows and tests drive without Qt.
+Everything typed is kept in the survey's state as it is typed, every
+observation is written to the log the moment it is entered, and the page the
+user is on is remembered: a flow can be resumed after anything.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+from collections.abc import Sequence
+from typing import Any, ClassVar
+
+from compass_gui.core.errors import InputError
+from compass_gui.core.records import Card, Compass, LogObservation, Survey, Vessel
+from compass_gui.core.swing import Observation
+from compass_gui.store.log import CompassLog
+from compass_gui.store.settings import OBSERVER, VALIDITY_DAYS
+from compass_gui.survey.entries import EntryCheck, ObservationEntry, Readings, parse_readings
+
+__all__ = ["FlowError", "SurveyFlow"]
+
+
+class FlowError(RuntimeError):
+    """The procedure cannot start or go on (a message for the user)."""
+
+
+class SurveyFlow:
+    """Base of the three procedures. Subclasses set :attr:`KIND` and :attr:`PAGES`."""
+
+    KIND: ClassVar[str] = ""
+    PAGES: ClassVar[tuple[str, ...]] = ()
+
+    def __init__(self, log: CompassLog, survey: Survey, *, now: dt.datetime | None = None) -> None:
+        self.log = log
+        self.survey = survey
+        self.state: dict[str, Any] = dict(survey.state)
+        self.state.setdefault("page", self.PAGES[0])
+        self.state.setdefault("fields", {})
+        self.compass: Compass = log.compass(survey.compass_id)  # type: ignore[arg-type]
+        self.vessel: Vessel = log.vessel(self.compass.vessel_id)  # type: ignore[arg-type]
+        self.card: Card | None = log.current_card(self.compass.id)  # type: ignore[arg-type]
+        self._now = now
+
+    # --- starting and resuming -------------------------------------------------------
+
+    @classmethod
+    def requirements(cls, log: CompassLog, compass_id: int) -> str:
+        """Why the procedure cannot start on this compass ('' if it can)."""
+        return ""
+
+    @classmethod
+    def start(
+        cls, log: CompassLog, compass_id: int, *, now: dt.datetime | None = None
+    ) -> SurveyFlow:
+        problem = cls.requirements(log, compass_id)
+        if problem:
+            raise FlowError(problem)
+        started = (now or dt.datetime.now()).replace(microsecond=0)
+        observer = log.setting(OBSERVER)
+        survey = log.add_survey(
+            Survey(
+                compass_id,
+                cls.KIND,
+                started,
+                observer=observer,
+                state={"page": cls.PAGES[0], "fields": {"observer": observer}},
+            )
+        )  # type: ignore[arg-type]
+        return cls(log, survey, now=now)
+
+    @classmethod
+    def resumable(cls, log: CompassLog, compass_id: int) -> Survey | None:
+        """The newest unfinished survey of this kind on the compass, if any."""
+        surveys = log.open_surveys(compass_id, cls.KIND)
+        return surveys[0] if surveys else None
+
+    @classmethod
+    def resume(
+        cls, log: CompassLog, survey_id: int, *, now: dt.datetime | None = None
+    ) -> SurveyFlow:
+        survey = log.survey(survey_id)
+        if survey.kind != cls.KIND or survey.status != "open":
+            raise FlowError("this survey cannot be resumed here")
+        return cls(log, survey, now=now)
+
+    def abandon(self) -> None:
+        """End the survey unfinished; what was observed stays in the log."""
+        self.log.finish_survey(self.survey.id, "abandoned")  # type: ignore[arg-type]
+
+    # --- time, pages and typed fields -----------------------------------------------------
+
+    @property
+    def now(self) -> dt.datetime:
+        return (self._now or dt.datetime.now()).replace(microsecond=0)
+
+    @property
+    def today(self) -> dt.date:
+        return self.now.date()
+
+    @property
+    def page(self) -> str:
+        page = self.state.get("page", self.PAGES[0])
+        return page if page in self.PAGES else self.PAGES[0]
+
+    def go_to(self, page: str) -> None:
+        if page not in self.PAGES:
+            raise ValueError(f"no page {page!r}")
+        self.state["page"] = page
+        self.save()
+
+    # --- the subclasses' pages ---------------------------------------------------------------
+
+    def problem(self, page: str | None = None) -> str:
+        """What blocks leaving the page ('' if nothing)."""
+        raise NotImplementedError
+
+    def leave(self, page: str | None = None) -> str:
+        """Record what the page holds and go to the next page; InputError if it cannot be left."""
+        raise NotImplementedError
+
+    def next_page(self, page: str) -> str:
+        """The page after ``page`` (without leaving it)."""
+        return self.PAGES[min(self.PAGES.index(page) + 1, len(self.PAGES) - 1)]
+
+    def back(self) -> str:
+        previous = self.PAGES[max(self.PAGES.index(self.page) - 1, 0)]
+        self.go_to(previous)
+        return previous
+
+    def save(self) -> None:
+        fields = self.state.get("fields", {})
+        self.log.save_survey_state(
+            self.survey.id, self.state, place=fields.get("place"), observer=fields.get("observer")
+        )  # type: ignore[arg-type]
+
+    def field(self, name: str, default: str = "") -> str:
+        return str(self.state["fields"].get(name, default))
+
+    def set_field(self, name: str, text: str) -> None:
+        """Keep a typed text at once (it survives a crash)."""
+        if self.state["fields"].get(name) != text:
+            self.state["fields"][name] = text
+            self.save()
+
+    def entry(self, prefix: str) -> ObservationEntry:
+        """The observation being typed under ``prefix`` (its source and texts)."""
+        return ObservationEntry.from_dict(self.state.get("entries", {}).get(prefix))
+
+    def set_entry(self, prefix: str, entry: ObservationEntry) -> None:
+        entries = self.state.setdefault("entries", {})
+        if entries.get(prefix) != entry.as_dict():
+            entries[prefix] = entry.as_dict()
+            self.save()
+
+    def clear_entry(self, prefix: str, keep: Sequence[str] = ("variation",)) -> None:
+        """After recording, empty the entry but keep what stays the same (the variation, the source)."""
+        entry = self.entry(prefix)
+        self.set_entry(
+            prefix,
+            ObservationEntry(entry.source, {k: v for k, v in entry.texts.items() if k in keep}),
+        )
+
+    # --- observations ------------------------------------------------------------------------
+
+    def observations(self, phase: str) -> list[LogObservation]:
+        return [o for o in self.log.observations(self.survey.id) if o.phase == phase]  # type: ignore[arg-type]
+
+    def record(
+        self, phase: str, check: EntryCheck, entry: ObservationEntry | None = None, **inputs: Any
+    ) -> LogObservation:
+        """Write an observation to the log now."""
+        stored_inputs = dict(inputs)
+        if entry is not None:
+            stored_inputs["typed"] = entry.as_dict()
+        if check.reduction is not None:
+            stored_inputs["reduction"] = {
+                **check.reduction.inputs,
+                "formula": check.reduction.formula,
+            }
+        observation = LogObservation(
+            survey_id=self.survey.id,
+            phase=phase,
+            entered=self.now,
+            compass_deg=check.compass_deg,
+            deviation_deg=check.deviation_deg,
+            source=check.reduction.source if check.reduction else "direct",
+            inputs=stored_inputs,
+            forces=check.readings.values if check.readings else (),
+            note=check.warning,
+        )
+        return self.log.add_observation(observation)
+
+    def record_readings(self, phase: str, readings: Readings, note: str = "") -> LogObservation:
+        return self.log.add_observation(
+            LogObservation(self.survey.id, phase, self.now, forces=readings.values, note=note)
+        )
+
+    def withdraw(self, observation_id: int) -> None:
+        self.log.withdraw_observation(observation_id)
+
+    def observer_problem(self, who: str = "Observer") -> str:
+        """'' if the observer's name is given (it goes on the card)."""
+        return (
+            "" if self.field("observer").strip() else f"{who}: give the name (it goes on the card)"
+        )
+
+    def check_shore_entry(self) -> EntryCheck:
+        """The shore reading(s) being typed (field ``shore_entry``)."""
+        try:
+            return EntryCheck(readings=parse_readings(self.field("shore_entry"), "Shore readings"))
+        except InputError as error:
+            return EntryCheck(problem=str(error), field=error.field)
+
+    def add_shore(self) -> None:
+        """Record the typed shore reading(s) now."""
+        check = self.check_shore_entry()
+        if not check.ok or check.readings is None:
+            raise InputError("shore", check.problem)
+        self.record_readings("shore", check.readings)
+        self.set_field("shore_entry", "")
+
+    def phase_observations(
+        self, phase: str, *, need_deviation: bool = False, need_force: bool = False
+    ) -> list[Observation]:
+        """A phase's observations for the core: those with a heading, and a deviation or force if needed."""
+        return [
+            Observation(o.compass_deg, o.deviation_deg, o.force)
+            for o in self.observations(phase)
+            if o.compass_deg is not None
+            and not (need_deviation and o.deviation_deg is None)
+            and not (need_force and o.force is None)
+        ]
+
+    def shore_readings(self) -> Readings | None:
+        values = tuple(v for o in self.observations("shore") for v in o.forces)
+        return Readings(values) if values else None
+
+    # --- finishing ------------------------------------------------------------------------------
+
+    @property
+    def validity_days(self) -> int:
+        return self.log.setting(VALIDITY_DAYS)
+
+    def finish(self) -> Card:
+        """Make the new card, end the survey; returns the card stored."""
+        card = self.log.add_card(self.new_card())
+        self.log.finish_survey(self.survey.id)  # type: ignore[arg-type]
+        self.survey = self.log.survey(self.survey.id)  # type: ignore[arg-type]
+        return card
+
+    def new_card(self) -> Card:
+        raise NotImplementedError

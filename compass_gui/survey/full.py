@@ -1,0 +1,409 @@
+"""Full compensation on eight headings, as a flow: preparation, Airy's sequence, the residual swing, the card.
+
+Airy's sequence: on magnetic N the athwartship magnets remove the deviation
+(C), on S half of what remains; on E the fore-and-aft magnets remove it (B),
+on W half; on NE the spheres remove it (D), on SE half. After each step the
+corrector positions are recorded and the deviation to expect on the next
+heading is predicted from the running estimate of the coefficients. Then the
+residual swing on at least eight headings (any headings), optionally with
+deflector readings, is fitted exactly; λ and M, N, U, V follow when the
+deflector was read.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from compass_gui.core.coefficients import COEFFICIENT_NAMES
+from compass_gui.core.errors import CompassError, InputError
+from compass_gui.core.model import DeviationModel
+from compass_gui.core.records import Card, Correctors, MagnetSet
+from compass_gui.core.swing import Observation, SwingFit, fit_swing
+from compass_gui.store.log import CompassLog
+from compass_gui.store.settings import RESIDUAL_TOLERANCE_DEG
+from compass_gui.survey.correctors import Advice, advice
+from compass_gui.survey.entries import EntryCheck, read_entry
+from compass_gui.survey.flow import SurveyFlow
+
+__all__ = [
+    "AIRY_SEQUENCE",
+    "CHECKLIST",
+    "RESIDUAL_HEADINGS_NEEDED",
+    "AiryStep",
+    "FullCompensationFlow",
+]
+
+RESIDUAL_HEADINGS_NEEDED = 8
+
+CHECKLIST = (
+    ("binnacle", "binnacle secure and the lubber line on the fore-and-aft line"),
+    ("flinders", "Flinders bar set (length recorded)"),
+    ("spheres", "spheres set and free of permanent magnetism"),
+    ("heeling", "heeling magnet set"),
+    ("keel", "ship upright, on an even keel"),
+    ("iron", "no moving iron near the compass (cranes, derricks, boats, cargo)"),
+)
+
+
+@dataclass(frozen=True)
+class AiryStep:
+    magnetic_deg: float
+    coefficient: str  # the corrector's coefficient: "B", "C" or "D"
+    fraction: float  # 1: remove all of the deviation; 0.5: remove half
+
+    @property
+    def name(self) -> str:
+        return {0: "N", 45: "NE", 90: "E", 135: "SE", 180: "S", 225: "SW", 270: "W", 315: "NW"}[
+            int(self.magnetic_deg)
+        ]
+
+
+AIRY_SEQUENCE = (
+    AiryStep(0.0, "C", 1.0),
+    AiryStep(90.0, "B", 1.0),
+    AiryStep(180.0, "C", 0.5),
+    AiryStep(270.0, "B", 0.5),
+    AiryStep(45.0, "D", 1.0),
+    AiryStep(135.0, "D", 0.5),
+)
+
+_BASIS = {
+    "A": lambda z: 1.0,
+    "B": math.sin,
+    "C": math.cos,
+    "D": lambda z: math.sin(2 * z),
+    "E": lambda z: math.cos(2 * z),
+}
+
+
+@dataclass(frozen=True)
+class AiryInstruction:
+    """What to do after observing on a step of the sequence."""
+
+    step: AiryStep
+    observed_deg: float
+    compass_deg: float
+    advice: Advice
+    target_compass_deg: float  # what the compass should read when the corrector is set
+
+    @property
+    def remove_deg(self) -> float:
+        return self.step.fraction * self.observed_deg
+
+
+class FullCompensationFlow(SurveyFlow):
+    KIND = "full"
+    PAGES = ("start", "checklist", "airy", "shore", "swing", "fit", "correctors", "finish")
+
+    @classmethod
+    def requirements(cls, log: CompassLog, compass_id: int) -> str:
+        return ""
+
+    # --- the running estimate (approximate coefficients, degrees) -----------------------------
+
+    def estimates(self) -> dict[str, float]:
+        """Approximate A…E after the Airy steps so far (from the previous card, else zero)."""
+        if "estimates" in self.state:
+            return {k: float(v) for k, v in self.state["estimates"].items()}
+        if self.card is not None:
+            return DeviationModel(self.card.coefficients).harmonics().as_dict()
+        return dict.fromkeys(COEFFICIENT_NAMES, 0.0)
+
+    def predicted(self, compass_deg: float) -> float:
+        """The deviation expected on a compass heading from the running estimate."""
+        z = math.radians(compass_deg)
+        return sum(value * _BASIS[name](z) for name, value in self.estimates().items())
+
+    # --- Airy's sequence --------------------------------------------------------------------------
+
+    @property
+    def airy_done(self) -> list[dict[str, Any]]:
+        return list(self.state.get("airy", []))
+
+    def airy_step(self) -> AiryStep | None:
+        """The step to do now (None when the sequence is complete or skipped)."""
+        if self.state.get("airy_skipped"):
+            return None
+        done = self.airy_done
+        if done and not done[-1].get("confirmed"):
+            return AIRY_SEQUENCE[len(done) - 1]
+        return AIRY_SEQUENCE[len(done)] if len(done) < len(AIRY_SEQUENCE) else None
+
+    def pending_instruction(self) -> AiryInstruction | None:
+        """The correction asked for on the current step, once its deviation was observed."""
+        done = self.airy_done
+        if not done or done[-1].get("confirmed"):
+            return None
+        return self._instruction(done[-1])
+
+    def _instruction(self, record: dict[str, Any]) -> AiryInstruction:
+        step = AIRY_SEQUENCE[record["step"]]
+        z = math.radians(record["compass"])
+        basis = _BASIS[step.coefficient](z)
+        change = -step.fraction * record["deviation"] / basis
+        target = (step.magnetic_deg - (1.0 - step.fraction) * record["deviation"]) % 360.0
+        return AiryInstruction(
+            step, record["deviation"], record["compass"], advice(step.coefficient, change), target
+        )
+
+    def check_airy_entry(self) -> EntryCheck:
+        step = self.airy_step()
+        entry = self.entry("airy")
+        predicted = self.predicted(step.magnetic_deg) if step else None
+        check = read_entry(entry, predicted_deg=predicted)
+        if (
+            check.ok
+            and step is not None
+            and check.compass_deg is not None
+            and check.deviation_deg is not None
+        ):
+            magnetic = (check.compass_deg + check.deviation_deg) % 360.0
+            miss = abs((magnetic - step.magnetic_deg + 180.0) % 360.0 - 180.0)
+            if miss > 3.0:
+                note = f"the ship should be on magnetic {step.magnetic_deg:03.0f}°, these readings put it on {magnetic:05.1f}°"
+                check = EntryCheck(
+                    check.problem,
+                    check.field,
+                    check.compass_deg,
+                    check.reduction,
+                    check.readings,
+                    f"{check.warning}; {note}" if check.warning else note,
+                )
+        return check
+
+    def observe_airy(self) -> AiryInstruction:
+        """Record the deviation observed on the current step; returns what to do with the corrector."""
+        step = self.airy_step()
+        if step is None or self.pending_instruction() is not None:
+            raise InputError("airy", "record the corrector's position for this step first")
+        check = self.check_airy_entry()
+        if not check.ok:
+            raise InputError("airy", check.problem)
+        index = AIRY_SEQUENCE.index(step)
+        observation = self.record(
+            "airy",
+            check,
+            self.entry("airy"),
+            step=index,
+            coefficient=step.coefficient,
+            fraction=step.fraction,
+        )
+        assert check.compass_deg is not None and check.deviation_deg is not None
+        estimates = self.estimates()
+        z = math.radians(check.compass_deg)
+        estimates[step.coefficient] += (
+            check.deviation_deg - self.predicted(check.compass_deg)
+        ) / _BASIS[step.coefficient](z)
+        record = {
+            "step": index,
+            "observation": observation.id,
+            "compass": check.compass_deg,
+            "deviation": check.deviation_deg,
+            "confirmed": False,
+        }
+        instruction = self._instruction(record)
+        estimates[step.coefficient] += instruction.advice.change_deg
+        self.state["estimates"] = estimates
+        self.state.setdefault("airy", []).append(record)
+        self.clear_entry("airy")
+        return instruction
+
+    def confirm_airy(self, positions: dict[str, Any], *, adjusted: bool = True) -> None:
+        """The corrector was set as asked (or could not be); keep its position, go to the next step."""
+        done = self.airy_done
+        if not done or done[-1].get("confirmed"):
+            raise InputError("airy", "observe the deviation on this step first")
+        record = dict(done[-1])
+        if not adjusted:
+            # nothing moved: take the correction back out of the estimate
+            estimates = self.estimates()
+            estimates[AIRY_SEQUENCE[record["step"]].coefficient] -= self._instruction(
+                record
+            ).advice.change_deg
+            self.state["estimates"] = estimates
+        record.update(confirmed=True, adjusted=adjusted, positions=positions)
+        done[-1] = record
+        self.state["airy"] = done
+        key = {"B": "b_magnets", "C": "c_magnets", "D": "spheres"}[
+            AIRY_SEQUENCE[record["step"]].coefficient
+        ]
+        self.state.setdefault("correctors", {})[key] = positions.get(key, positions)
+        self.save()
+
+    def skip_airy(self) -> None:
+        """The correctors are left as they are; go straight to the residual swing."""
+        if self.pending_instruction() is not None:
+            raise InputError("airy", "finish the step under way first")
+        self.state["airy_skipped"] = True
+        self.save()
+
+    # --- shore and residual swing ------------------------------------------------------------------
+
+    def check_swing_entry(self) -> EntryCheck:
+        entry = self.entry("swing")
+        predicted = None
+        if entry.text("compass"):
+            heading = read_entry(entry, need_deviation=False)
+            if heading.ok and heading.compass_deg is not None:
+                predicted = self._swing_prediction(heading.compass_deg)
+        return read_entry(entry, predicted_deg=predicted)
+
+    def _swing_prediction(self, compass_deg: float) -> float:
+        observations = self.swing_observations()
+        if len({round(o.compass_deg, 3) for o in observations}) >= 6:
+            try:
+                return float(fit_swing(observations).model.deviation_by_compass(compass_deg)[0])
+            except CompassError:
+                pass
+        return self.predicted(compass_deg)
+
+    def add_swing(self) -> EntryCheck:
+        check = self.check_swing_entry()
+        if not check.ok:
+            raise InputError("swing", check.problem)
+        self.record("residual", check, self.entry("swing"))
+        self.clear_entry("swing")
+        return check
+
+    def swing_observations(self) -> list[Observation]:
+        return self.phase_observations("residual", need_deviation=True)
+
+    def headings_done(self) -> int:
+        return len({round(o.compass_deg, 3) for o in self.swing_observations()})
+
+    # --- pages ----------------------------------------------------------------------------------------
+
+    def problem(self, page: str | None = None) -> str:
+        page = page or self.page
+        if page == "start":
+            return self.observer_problem("Adjuster")
+        if page == "checklist":
+            ticked = self.state.get("checklist", {})
+            missing = [text for key, text in CHECKLIST if not ticked.get(key)]
+            return f"Before swinging: {missing[0]}" if missing else ""
+        if page == "airy":
+            if self.pending_instruction() is not None:
+                return "Set the corrector as asked, record its position, then press “Corrector set — next step”"
+            step = self.airy_step()
+            return (
+                f"Airy's sequence: observe on magnetic {step.magnetic_deg:03.0f}° ({step.name}) next, or skip the rest"
+                if step
+                else ""
+            )
+        if page == "shore":
+            return self.check_shore_entry().problem if self.field("shore_entry").strip() else ""
+        if page == "swing":
+            entry = self.entry("swing")
+            typed = bool(entry.text("compass"))
+            if typed:
+                check = self.check_swing_entry()
+                if not check.ok:
+                    return check.problem
+            missing = RESIDUAL_HEADINGS_NEEDED - self.headings_done() - (1 if typed else 0)
+            if missing > 0:
+                return f"The residual swing needs deviations on {missing} more heading(s) (at least eight, any headings)"
+            return ""
+        if page == "fit":
+            try:
+                self.fit()
+            except CompassError as error:
+                return str(error)
+        return ""
+
+    def leave(self, page: str | None = None) -> str:
+        page = page or self.page
+        problem = self.problem(page)
+        if problem:
+            raise InputError(page, problem)
+        if page == "shore" and self.field("shore_entry").strip():
+            self.add_shore()
+        if page == "swing" and self.entry("swing").text("compass"):
+            self.add_swing()
+        following = self.next_page(page)
+        if following == "correctors":
+            self._prefill_correctors()
+        self.go_to(following)
+        return following
+
+    def tick(self, key: str, done: bool = True) -> None:
+        self.state.setdefault("checklist", {})[key] = done
+        self.save()
+
+    # --- the fit and the card -----------------------------------------------------------------------
+
+    def fit(self) -> SwingFit:
+        observations = self.swing_observations()
+        shore = self.shore_readings()
+        with_force = shore is not None and any(o.force is not None for o in observations)
+        return fit_swing(
+            observations,
+            shore.mean if with_force and shore else None,
+            tolerance_deg=self.log.setting(RESIDUAL_TOLERANCE_DEG),
+        )
+
+    def _prefill_correctors(self) -> None:
+        correctors = self.state.setdefault("correctors", {})
+        if self.card is not None:
+            previous = self.card.correctors.as_dict()
+            for key, value in previous.items():
+                correctors.setdefault(key, value)
+        self.save()
+
+    def correctors(self) -> Correctors:
+        return Correctors.from_dict(self.state.get("correctors"))
+
+    def set_correctors(self, correctors: Correctors) -> None:
+        self.state["correctors"] = correctors.as_dict()
+        self.save()
+
+    def new_card(self) -> Card:
+        fit = self.fit()
+        steps = [r for r in self.airy_done if r.get("confirmed")]
+        note = (
+            f"Residual swing on {self.headings_done()} headings, σ {fit.sigma_deg:.2f}°"
+            if fit.sigma_deg is not None
+            else f"Residual swing on {self.headings_done()} headings"
+        )
+        if steps:
+            note += f"; Airy's sequence in {len(steps)} steps"
+        if fit.suspects:
+            note += f"; {len(fit.suspects)} suspect reading(s)"
+        largest, _ = fit.model.max_deviation()
+        if abs(largest) > self.log.setting(RESIDUAL_TOLERANCE_DEG):
+            note += f"; residual deviation up to {largest:+.1f}°, beyond the tolerance"
+        extra = self.field("notes").strip()
+        return Card(
+            compass_id=self.compass.id,
+            issued=self.today,
+            kind="full",
+            coefficients=fit.coefficients,
+            lam=fit.lam if fit.lam is not None else (self.card.lam if self.card else None),
+            correctors=self.correctors(),
+            observer=self.field("observer").strip(),
+            place=self.field("place").strip(),
+            valid_until=self.today + dt.timedelta(days=self.validity_days),
+            notes=f"{note}. {extra}".strip(),
+            previous_id=self.card.id if self.card else None,
+            survey_id=self.survey.id,
+        )
+
+    def residual_table(self) -> list[tuple[float, float, float, float, bool]]:
+        """(compass, observed, fitted, residual, suspect) for the results page."""
+        return [
+            (r.compass_deg, r.observed_deg, r.fitted_deg, r.residual_deg, r.suspect)
+            for r in self.fit().residuals
+        ]
+
+    def magnet_set(self, key: str) -> MagnetSet:
+        return self.correctors().b_magnets if key == "b_magnets" else self.correctors().c_magnets
+
+    def airy_history(self) -> list[tuple[AiryInstruction, dict[str, Any]]]:
+        return [(self._instruction(r), r) for r in self.airy_done]
+
+    def deviation_curve(self, headings: np.ndarray) -> np.ndarray:
+        return self.fit().model.deviation_by_compass(headings)[0]

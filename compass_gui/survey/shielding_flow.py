@@ -1,0 +1,174 @@
+"""λ from the deflector, as a flow.
+
+Shore readings of the deflector away from iron (several, averaged), then the
+ship's readings on eight headings (with the deviation where it is known; the
+card predicts it elsewhere). The result: λ by the seed's mean and by the
+exact fit, their difference, the standard error, and whether λ is known well
+enough (0.8 %) for single-heading updates. λ goes on a new version of the
+compass's current card.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from compass_gui.core.errors import CompassError, InputError
+from compass_gui.core.model import DeviationModel
+from compass_gui.core.records import Card
+from compass_gui.core.shielding import LambdaFit, fit_lambda
+from compass_gui.core.swing import Observation
+from compass_gui.store.log import CompassLog
+from compass_gui.survey.entries import EntryCheck, read_entry
+from compass_gui.survey.flow import SurveyFlow
+
+__all__ = ["SHIP_HEADINGS_NEEDED", "LambdaFlow"]
+
+SHIP_HEADINGS_NEEDED = 8
+_FORCE_MISS_REL = 0.05
+
+
+class LambdaFlow(SurveyFlow):
+    KIND = "lambda"
+    PAGES = ("start", "shore", "ship", "result", "finish")
+
+    @classmethod
+    def requirements(cls, log: CompassLog, compass_id: int) -> str:
+        if log.current_card(compass_id) is None:
+            return "this compass has no card yet: λ is stored on the card, so start with a full compensation"
+        return ""
+
+    # --- entering readings ---------------------------------------------------------------
+
+    def predicted(self, compass_deg: float) -> tuple[float, float | None]:
+        """The card's deviation there, and the reading it predicts aboard (if the shore is known)."""
+        assert self.card is not None
+        deviation, h = DeviationModel(self.card.coefficients).deviation_by_compass(compass_deg)
+        shore = self.shore_readings()
+        reading = None
+        if shore is not None and self.card.lam is not None:
+            reading = float(self.card.lam * h * shore.mean)
+        return float(deviation), reading
+
+    def check_ship_entry(self) -> EntryCheck:
+        entry = self.entry("ship")
+        heading = read_entry(entry, need_deviation=False) if entry.text("compass") else None
+        predicted_deviation = predicted_reading = None
+        if heading is not None and heading.ok and heading.compass_deg is not None:
+            predicted_deviation, predicted_reading = self.predicted(heading.compass_deg)
+        check = read_entry(
+            entry, need_deviation=False, need_readings=True, predicted_deg=predicted_deviation
+        )
+        if check.ok and check.readings is not None and predicted_reading is not None:
+            miss = check.readings.mean / predicted_reading - 1.0
+            if abs(miss) > _FORCE_MISS_REL:
+                note = f"check this reading: {check.readings.mean:.1f} is {100 * abs(miss):.0f} % from the {predicted_reading:.1f} the card expects"
+                check = replace(
+                    check, warning=f"{check.warning}; {note}" if check.warning else note
+                )
+        return check
+
+    def add_ship(self) -> None:
+        check = self.check_ship_entry()
+        if not check.ok:
+            raise InputError("ship", check.problem)
+        self.record("ship", check, self.entry("ship"))
+        self.clear_entry("ship")
+
+    def ship_observations(self) -> list[Observation]:
+        return self.phase_observations("ship", need_force=True)
+
+    def headings_done(self) -> int:
+        return len({round(o.compass_deg, 3) for o in self.ship_observations()})
+
+    # --- pages --------------------------------------------------------------------------------
+
+    def problem(self, page: str | None = None) -> str:
+        page = page or self.page
+        if page == "start":
+            return self.observer_problem()
+        if page == "shore":
+            if self.field("shore_entry").strip():
+                return self.check_shore_entry().problem
+            return (
+                ""
+                if self.shore_readings()
+                else "Shore readings: read the deflector ashore, away from iron, and enter it"
+            )
+        if page == "ship":
+            entry = self.entry("ship")
+            if entry.text("compass") or entry.text("readings"):
+                check = self.check_ship_entry()
+                if not check.ok:
+                    return check.problem
+            typed = 1 if entry.text("compass") and entry.text("readings") else 0
+            missing = SHIP_HEADINGS_NEEDED - self.headings_done() - typed
+            if missing > 0:
+                return f"Readings aboard on {missing} more heading(s) are needed (eight in all, spread round the compass)"
+            return ""
+        if page == "result":
+            try:
+                self.result()
+            except CompassError as error:
+                return str(error)
+        return ""
+
+    def leave(self, page: str | None = None) -> str:
+        page = page or self.page
+        problem = self.problem(page)
+        if problem:
+            raise InputError(page, problem)
+        if page == "shore" and self.field("shore_entry").strip():
+            self.add_shore()
+        if page == "ship" and self.entry("ship").text("compass"):
+            self.add_ship()
+        following = self.next_page(page)
+        self.go_to(following)
+        return following
+
+    # --- result and card -------------------------------------------------------------------------
+
+    def result(self) -> LambdaFit:
+        assert self.card is not None
+        shore = self.shore_readings()
+        if shore is None:
+            raise InputError("shore", "no shore reading")
+        return fit_lambda(self.ship_observations(), list(shore.values), self.card.coefficients)
+
+    def new_card(self) -> Card:
+        assert self.card is not None
+        fit = self.result()
+        std = f" ± {fit.lambda_std:.4f}" if fit.lambda_std is not None else ""
+        number = len(self.log.cards(self.compass.id))  # type: ignore[arg-type]
+        note = (
+            f"λ determined with the deflector on {self.headings_done()} headings: {fit.lam:.4f}{std} "
+            f"(the seed's mean {fit.lambda_mean:.4f}); coefficients of card {number} of {self.card.issued.isoformat()}."
+        )
+        if not fit.adequate:
+            note += " λ is not known to 0.8 %: not good enough for single-heading updates."
+        extra = self.field("notes").strip()
+        return replace(
+            self.card,
+            id=None,
+            issued=self.today,
+            kind="lambda",
+            lam=fit.lam,
+            observer=self.field("observer").strip(),
+            place=self.field("place").strip(),
+            notes=f"{note} {extra}".strip(),
+            previous_id=self.card.id,
+            survey_id=self.survey.id,
+            update=None,
+        )
+
+    def spread(self) -> float | None:
+        """The spread of the shore readings (sample standard deviation)."""
+        shore = self.shore_readings()
+        return shore.spread if shore else None
+
+    def ratios(self) -> np.ndarray:
+        shore = self.shore_readings()
+        if shore is None:
+            return np.array([])
+        return np.array([o.force for o in self.ship_observations()]) / shore.mean

@@ -1,0 +1,341 @@
+"""The single-heading update of B and C (the seed's method), as a flow.
+
+On whatever heading the ship is on — typically the leading line leaving
+port — the officer enters the compass heading, the deviation from its
+source, the deflector reading aboard and the shore reading. The flow finds
+B, C, ΔB, ΔC with their errors and decides: within tolerance the card stays
+and its validity is extended; beyond it, the correctors are moved by ΔB, ΔC
+(or, if they cannot be, a new table is issued with B and C as found). An
+optional check observation confirms the restoration. The result is a new
+card marked "updated on one heading".
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+from dataclasses import replace
+
+from compass_gui.core.accuracy import InstrumentErrors
+from compass_gui.core.coefficients import ExactCoefficients
+from compass_gui.core.errors import InputError
+from compass_gui.core.model import DeviationModel
+from compass_gui.core.records import Card, UpdateRecord
+from compass_gui.core.single import UpdateResult, single_heading_update
+from compass_gui.store.log import CompassLog
+from compass_gui.store.settings import UPDATE_TOLERANCE_DEG
+from compass_gui.survey.correctors import Advice, advice
+from compass_gui.survey.entries import (
+    SOURCE_FIELDS,
+    EntryCheck,
+    Readings,
+    parse_readings,
+    read_entry,
+)
+from compass_gui.survey.flow import SurveyFlow
+
+__all__ = ["ERROR_FIELDS", "UpdateFlow"]
+
+# instrument errors as typed: m_δ in degrees, the others in per cent
+ERROR_FIELDS = {"m_deviation": "0.5", "m_force": "1", "m_shore": "1", "m_lambda": "1"}
+
+
+class UpdateFlow(SurveyFlow):
+    KIND = "update"
+    PAGES = ("start", "shore", "observation", "result", "adjust", "check", "finish")
+
+    @classmethod
+    def requirements(cls, log: CompassLog, compass_id: int) -> str:
+        card = log.current_card(compass_id)
+        if card is None:
+            return "this compass has no card yet: a single-heading update restores a card's B and C, so start with a full compensation"
+        if card.lam is None:
+            return "the card has no λ: determine it with the deflector first (λ from the deflector)"
+        return ""
+
+    @property
+    def lam(self) -> float:
+        assert self.card is not None and self.card.lam is not None
+        return self.card.lam
+
+    # --- checks of each page ----------------------------------------------------------------
+
+    def problem(self, page: str | None = None) -> str:
+        """What blocks leaving the page ('' if nothing)."""
+        page = page or self.page
+        if page == "start":
+            return self.observer_problem()
+        if page == "shore":
+            try:
+                parse_readings(self.field("shore_readings"), "Shore readings")
+            except InputError as error:
+                return str(error)
+            return ""
+        if page == "observation":
+            check = self.check_observation()
+            if not check.ok:
+                return check.problem
+            try:
+                self.instrument_errors()
+            except InputError as error:
+                return str(error)
+            return ""
+        if page == "adjust" and not self.result().within_tolerance:
+            return (
+                ""
+                if self.field("adjusted") in ("yes", "no")
+                else "Say whether the correctors were moved"
+            )
+        if page == "check":
+            return self.check_check().problem if self.check_typed() else ""
+        return ""
+
+    def check_typed(self) -> bool:
+        """Whether a check observation has been started (the kept variation does not count)."""
+        entry = self.entry("check")
+        return bool(entry.text("compass")) or any(
+            entry.text(n) for n in SOURCE_FIELDS.get(entry.source, ()) if n != "variation"
+        )
+
+    def check_observation(self) -> EntryCheck:
+        entry = self.entry("update")
+        predicted = None
+        if self.card is not None and entry.text("compass"):
+            heading = read_entry(entry, need_deviation=False)
+            if heading.compass_deg is not None:
+                predicted = float(
+                    DeviationModel(self.card.coefficients).deviation_by_compass(
+                        heading.compass_deg
+                    )[0]
+                )
+        return read_entry(entry, need_readings=True, predicted_deg=predicted)
+
+    def check_check(self) -> EntryCheck:
+        entry = self.entry("check")
+        predicted = None
+        heading = read_entry(entry, need_deviation=False) if entry.text("compass") else None
+        if heading is not None and heading.compass_deg is not None:
+            predicted = self.expected_deviation(heading.compass_deg)
+        return read_entry(entry, predicted_deg=predicted)
+
+    def instrument_errors(self) -> InstrumentErrors:
+        values = {}
+        for name, default in ERROR_FIELDS.items():
+            text = self.field(name, default).strip().replace(",", ".").rstrip("%°").strip()
+            try:
+                value = float(text)
+            except ValueError:
+                raise InputError(
+                    name.replace("m_", "error of the ").replace("_", " "),
+                    f"cannot read {text!r}; write a number like {default}",
+                ) from None
+            if not 0.0 <= value <= (5.0 if name == "m_deviation" else 20.0):
+                raise InputError(
+                    name.replace("m_", "error of the "), f"{value:g} is not a plausible error"
+                )
+            values[name] = value
+        return InstrumentErrors(
+            values["m_deviation"],
+            values["m_force"] / 100,
+            values["m_shore"] / 100,
+            values["m_lambda"] / 100,
+        )
+
+    # --- leaving pages -----------------------------------------------------------------------
+
+    def leave(self, page: str | None = None) -> str:
+        """Record what the page holds, then go to the next page; returns the next page."""
+        page = page or self.page
+        problem = self.problem(page)
+        if problem:
+            raise InputError(page, problem)
+        if page == "shore":
+            self._record_once(
+                "shore", "shore_recorded", parse_readings(self.field("shore_readings"))
+            )
+        elif page == "observation":
+            check = self.check_observation()
+            self._record_entry_once("update", check)
+        elif page == "check" and self.check_typed():
+            self._record_entry_once("check", self.check_check())
+        following = self.next_page(page)
+        self.go_to(following)
+        return following
+
+    def back(self) -> str:
+        index = self.PAGES.index(self.page)
+        previous = self.PAGES[max(index - 1, 0)]
+        if previous == "adjust" and self.result().within_tolerance:
+            previous = "result"
+        self.go_to(previous)
+        return previous
+
+    def next_page(self, page: str) -> str:
+        index = self.PAGES.index(page)
+        following = self.PAGES[min(index + 1, len(self.PAGES) - 1)]
+        if following == "adjust" and self.result().within_tolerance:
+            following = "check"
+        return following
+
+    def _record_once(self, phase: str, key: str, readings: Readings) -> None:
+        recorded = self.state.get(key)
+        if recorded and recorded["values"] == list(readings.values):
+            return
+        if recorded:
+            self.withdraw(recorded["id"])
+        observation = self.record_readings(phase, readings)
+        self.state[key] = {"id": observation.id, "values": list(readings.values)}
+        self.save()
+
+    def _record_entry_once(self, phase: str, check: EntryCheck) -> None:
+        key = f"{phase}_recorded"
+        entry = self.entry(phase)
+        recorded = self.state.get(key)
+        if recorded and recorded["entry"] == entry.as_dict():
+            return
+        if recorded:
+            self.withdraw(recorded["id"])
+        observation = self.record(phase, check, entry)
+        self.state[key] = {"id": observation.id, "entry": entry.as_dict()}
+        self.save()
+
+    # --- the result ---------------------------------------------------------------------------
+
+    @property
+    def tolerance_deg(self) -> float:
+        return self.log.setting(UPDATE_TOLERANCE_DEG)
+
+    def _update_observation(self) -> tuple[float, float, float, float]:
+        recorded = self.observations("update")
+        if not recorded:
+            raise InputError("update", "no observation has been entered yet")
+        observation = recorded[-1]
+        shore = self.shore_readings()
+        if (
+            shore is None
+            or observation.force is None
+            or observation.compass_deg is None
+            or observation.deviation_deg is None
+        ):
+            raise InputError("update", "the observation is incomplete")
+        return observation.compass_deg, observation.deviation_deg, observation.force, shore.mean
+
+    def result(self) -> UpdateResult:
+        assert self.card is not None
+        compass, deviation, force, shore = self._update_observation()
+        return single_heading_update(
+            self.card.coefficients,
+            self.lam,
+            compass,
+            deviation,
+            force,
+            shore,
+            errors=self.instrument_errors(),
+            tolerance_deg=self.tolerance_deg,
+        )
+
+    def advice(self) -> tuple[Advice, Advice]:
+        result = self.result()
+        return advice("B", result.delta_B_deg), advice("C", result.delta_C_deg)
+
+    def adjusted(self) -> bool:
+        return not self.result().within_tolerance and self.field("adjusted") == "yes"
+
+    def resulting_card_coefficients(self) -> ExactCoefficients:
+        """The card's coefficients if it stays (within tolerance, or restored); B, C as found if not adjusted."""
+        assert self.card is not None
+        result = self.result()
+        if result.within_tolerance or self.field("adjusted") != "no":
+            return self.card.coefficients
+        return result.measured
+
+    def expected_deviation(self, compass_deg: float) -> float:
+        """The deviation the resulting card predicts on a compass heading."""
+        return float(
+            DeviationModel(self.resulting_card_coefficients()).deviation_by_compass(compass_deg)[0]
+        )
+
+    def expected_after_adjustment(self) -> tuple[float, float]:
+        """On the update's heading once B and C are restored: the deviation and the deflector reading."""
+        compass, _, _, shore = self._update_observation()
+        assert self.card is not None
+        deviation, h = DeviationModel(self.card.coefficients).deviation_by_compass(compass)
+        return float(deviation), float(self.lam * h * shore)
+
+    def check_confirms(self) -> bool | None:
+        """True if the check observation agrees with the resulting card (None if there is none)."""
+        checks = self.observations("check")
+        if not checks or checks[-1].deviation_deg is None or checks[-1].compass_deg is None:
+            return None
+        miss = checks[-1].deviation_deg - self.expected_deviation(checks[-1].compass_deg)
+        return abs(miss) <= max(self.tolerance_deg, 2.0 * self.result().M_deg)
+
+    # --- the new card ----------------------------------------------------------------------------
+
+    def new_card(self) -> Card:
+        assert self.card is not None
+        result = self.result()
+        compass, deviation, force, shore = self._update_observation()
+        checks = self.observations("check")
+        check = checks[-1] if checks else None
+        source = self.observations("update")[-1].source
+        record = UpdateRecord(
+            compass,
+            deviation,
+            force,
+            shore,
+            result.B_deg,
+            result.C_deg,
+            result.delta_B_deg,
+            result.delta_C_deg,
+            self.adjusted(),
+            source,
+            check.compass_deg if check else None,
+            check.deviation_deg if check else None,
+        )
+        if result.within_tolerance:
+            note = f"Within tolerance (the card is off by at most {result.table_change_deg:.1f}°): no adjustment."
+        elif self.adjusted():
+            note = f"B and C restored with the correctors (ΔB {result.delta_B_deg:+.1f}°, ΔC {result.delta_C_deg:+.1f}°)."
+        else:
+            note = "The correctors were not moved: the new table has B and C as found."
+        confirmed = self.check_confirms()
+        if confirmed is not None:
+            note += " Check observation " + (
+                "confirms the card." if confirmed else "does NOT confirm the card: swing the ship."
+            )
+        number = len(self.log.cards(self.compass.id))  # type: ignore[arg-type]
+        note += f" Updated on one heading from card {number} of {self.card.issued.isoformat()}; validity extended."
+        extra = self.field("notes").strip()
+        return replace(
+            self.card,
+            id=None,
+            issued=self.today,
+            kind="update",
+            coefficients=self.resulting_card_coefficients(),
+            observer=self.field("observer").strip(),
+            place=self.field("place").strip(),
+            valid_until=self.today + dt.timedelta(days=self.validity_days),
+            notes=f"{note} {extra}".strip(),
+            previous_id=self.card.id,
+            survey_id=self.survey.id,
+            update=record,
+        )
+
+    def summary_numbers(self) -> dict[str, float]:
+        """The result's numbers in degrees, for the result page and the tests."""
+        r = self.result()
+        return {
+            "B": r.B_deg,
+            "C": r.C_deg,
+            "delta_B": r.delta_B_deg,
+            "delta_C": r.delta_C_deg,
+            "simplified_B": r.simplified_B_deg,
+            "simplified_C": r.simplified_C_deg,
+            "m_B": r.m_B_deg,
+            "m_C": r.m_C_deg,
+            "M": r.M_deg,
+            "table_change": r.table_change_deg,
+            "card_B": r.card_B_deg,
+            "card_C": r.card_C_deg,
+            "ratio": r.force_ratio,
+        }

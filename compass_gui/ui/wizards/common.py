@@ -1,0 +1,451 @@
+"""What the three wizards share: the page that asks its flow, the observation editor, the list of readings.
+
+A page never decides anything itself: ``isComplete`` asks the flow what
+blocks it (and shows that message), ``validatePage`` lets the flow record
+and move on. Everything typed goes to the flow as it is typed.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+
+from PySide6.QtCore import QEvent, QObject, Qt, Signal
+from PySide6.QtGui import QKeyEvent
+from PySide6.QtWidgets import (
+    QAbstractItemView,
+    QComboBox,
+    QFormLayout,
+    QHBoxLayout,
+    QHeaderView,
+    QLabel,
+    QLineEdit,
+    QPushButton,
+    QTableWidget,
+    QTableWidgetItem,
+    QVBoxLayout,
+    QWidget,
+    QWizard,
+    QWizardPage,
+)
+
+from compass_gui.core.errors import CompassError, InputError
+from compass_gui.core.records import LogObservation
+from compass_gui.survey.entries import (
+    FIELD_LABELS,
+    SOURCE_FIELDS,
+    SOURCE_LABELS,
+    EntryCheck,
+    ObservationEntry,
+)
+from compass_gui.survey.flow import SurveyFlow
+from compass_gui.ui.palettes import PaletteManager
+
+__all__ = [
+    "EntryEditor",
+    "EntryListPage",
+    "FlowPage",
+    "FlowWizard",
+    "ObservationList",
+    "enter_records",
+    "label",
+    "observer_form",
+]
+
+EXAMPLES = {
+    "compass": "063 or 063.5",
+    "deviation": "1.5E, -2, 1°30'W",
+    "true_bearing": "123.4",
+    "variation": "3.5E or -2",
+    "compass_bearing": "121.0",
+    "gyro_heading": "090.5",
+    "gyro_error": "0.5E, -1",
+    "true_heading": "089.8",
+    "readings": "41.2 41.5 41.3",
+}
+
+
+def label(text: str, *, wrap: bool = True, name: str = "") -> QLabel:
+    widget = QLabel(text)
+    widget.setWordWrap(wrap)
+    widget.setTextFormat(Qt.TextFormat.AutoText)
+    if name:
+        widget.setObjectName(name)
+    return widget
+
+
+class _EnterFilter(QObject):
+    """Enter in an entry field records the observation instead of pressing the wizard's Next."""
+
+    def __init__(
+        self, parent: QObject, action: Callable[[], None], active: Callable[[], bool] = lambda: True
+    ) -> None:
+        super().__init__(parent)
+        self.action = action
+        self.active = active
+
+    def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802 - Qt's name
+        if (
+            self.active()
+            and event.type() == QEvent.Type.KeyPress
+            and isinstance(event, QKeyEvent)
+            and event.key() in (Qt.Key.Key_Return, Qt.Key.Key_Enter)
+        ):
+            self.action()
+            return True
+        return False
+
+
+def enter_records(edit: QLineEdit, action: Callable[[], None]) -> None:
+    """Make Enter in ``edit`` call ``action`` (and not go to the next page)."""
+    edit.installEventFilter(_EnterFilter(edit, action))
+
+
+class EntryEditor(QWidget):
+    """An observation as typed: compass heading, the deviation's source with its fields, deflector readings."""
+
+    changed = Signal()
+    submitted = Signal()
+
+    def __init__(
+        self,
+        *,
+        with_compass: bool = True,
+        with_readings: bool = False,
+        readings_optional: bool = True,
+        deviation_optional: bool = False,
+        sources: Sequence[str] = ("direct", "transit", "object", "gyro", "gnss"),
+        parent: QWidget | None = None,
+    ) -> None:
+        super().__init__(parent)
+        self.consume_enter = False
+        self._filter = _EnterFilter(self, self.submitted.emit, lambda: self.consume_enter)
+        self.form = QFormLayout(self)
+        self.edits: dict[str, QLineEdit] = {}
+        self.source = QComboBox()
+        labels = {
+            "direct": self.tr("deviation typed directly"),
+            "transit": self.tr("leading line (transit)"),
+            "object": self.tr("distant object"),
+            "gyro": self.tr("gyrocompass"),
+            "gnss": self.tr("GNSS true heading"),
+        }
+        for key in sources:
+            self.source.addItem(labels.get(key, SOURCE_LABELS[key]), key)
+        self.source.currentIndexChanged.connect(self._source_changed)
+        field_labels = {
+            "compass": self.tr("Compass &heading:"),
+            "deviation": self.tr("&Deviation:"),
+            "true_bearing": self.tr("True &bearing (chart):"),
+            "variation": self.tr("&Variation:"),
+            "compass_bearing": self.tr("Compass bea&ring:"),
+            "gyro_heading": self.tr("&Gyro heading:"),
+            "gyro_error": self.tr("Gyro &error:"),
+            "true_heading": self.tr("&True heading:"),
+            "readings": self.tr("Deflector &readings:"),
+        }
+        names = ["compass"] if with_compass else []
+        names += [
+            "source",
+            "deviation",
+            "true_bearing",
+            "compass_bearing",
+            "gyro_heading",
+            "gyro_error",
+            "true_heading",
+            "variation",
+        ]
+        if with_readings:
+            names.append("readings")
+        for name in names:
+            if name == "source":
+                self.form.addRow(
+                    self.tr("Deviation &from:")
+                    if not deviation_optional
+                    else self.tr("Deviation (if known) &from:"),
+                    self.source,
+                )
+                continue
+            edit = QLineEdit()
+            edit.setObjectName(name)
+            edit.setPlaceholderText(EXAMPLES[name])
+            tip = FIELD_LABELS.get(name, name)
+            if name == "readings":
+                tip += self.tr(
+                    " — several may be given, separated by spaces"
+                    + (" (optional)" if readings_optional else "")
+                )
+            edit.setToolTip(tip)
+            edit.textEdited.connect(self._edited)
+            edit.installEventFilter(self._filter)
+            self.edits[name] = edit
+            self.form.addRow(field_labels[name], edit)
+        self.formula = label("", name="formula")
+        self.info = label("", name="info")
+        self.message = label("", name="problem")
+        self.warning = label("", name="warning")
+        for widget in (self.formula, self.info, self.message, self.warning):
+            self.form.addRow(widget)
+        self._source_changed()
+
+    def _source_changed(self) -> None:
+        source = self.current_source()
+        visible = set(SOURCE_FIELDS[source])
+        for name, edit in self.edits.items():
+            if name in ("compass", "readings"):
+                continue
+            self.form.setRowVisible(edit, name in visible)
+        self.changed.emit()
+
+    def _edited(self) -> None:
+        self.changed.emit()
+
+    def current_source(self) -> str:
+        return str(self.source.currentData())
+
+    def entry(self) -> ObservationEntry:
+        texts = {name: edit.text() for name, edit in self.edits.items() if edit.text()}
+        return ObservationEntry(self.current_source(), texts)
+
+    def set_entry(self, entry: ObservationEntry) -> None:
+        self.blockSignals(True)
+        index = self.source.findData(entry.source)
+        self.source.setCurrentIndex(max(index, 0))
+        for name, edit in self.edits.items():
+            edit.setText(entry.texts.get(name, ""))
+        self._source_changed()
+        self.blockSignals(False)
+
+    def first_field(self) -> QLineEdit:
+        return next(iter(self.edits.values()))
+
+    def show_check(self, check: EntryCheck, *, show_problem: bool = True) -> None:
+        self.formula.setText(
+            check.reduction.formula
+            if check.reduction and check.reduction.source != "direct"
+            else ""
+        )
+        self.message.setText(check.problem if show_problem else "")
+        readings = check.readings
+        info = ""
+        if readings is not None and len(readings.values) > 1:
+            info = self.tr(
+                "Deflector: mean of {n} readings {mean:.2f}, spread {spread:.2f}"
+            ).format(n=len(readings.values), mean=readings.mean, spread=readings.spread or 0.0)
+        self.info.setText(info)
+        self.warning.setText(("⚠ " + check.warning) if check.warning else "")
+        for widget in (self.formula, self.info, self.message, self.warning):
+            self.form.setRowVisible(widget, bool(widget.text()))
+
+
+class ObservationList(QTableWidget):
+    """The observations of one phase, as entered, newest last; a wrong one can be withdrawn."""
+
+    def __init__(self, columns: Sequence[str], parent: QWidget | None = None) -> None:
+        super().__init__(0, len(columns), parent)
+        self.setHorizontalHeaderLabels(list(columns))
+        self.verticalHeader().setVisible(False)
+        self.setEditTriggers(QAbstractItemView.EditTrigger.NoEditTriggers)
+        self.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
+        self.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.ResizeToContents)
+        self.horizontalHeader().setStretchLastSection(True)
+        self.setMinimumHeight(140)
+        self.ids: list[int] = []
+
+    def show_rows(
+        self, observations: Sequence[LogObservation], row: Callable[[LogObservation], Sequence[str]]
+    ) -> None:
+        self.setRowCount(len(observations))
+        self.ids = [o.id for o in observations]  # type: ignore[misc]
+        for index, observation in enumerate(observations):
+            for column, text in enumerate(row(observation)):
+                self.setItem(index, column, QTableWidgetItem(text))
+        if observations:
+            self.scrollToBottom()
+
+    def selected_id(self) -> int | None:
+        row = self.currentRow()
+        return self.ids[row] if 0 <= row < len(self.ids) else None
+
+
+class FlowPage(QWizardPage):
+    """A wizard page backed by one page of a flow."""
+
+    def __init__(self, flow: SurveyFlow, page: str, title: str, subtitle: str = "") -> None:
+        super().__init__()
+        self.flow = flow
+        self.page_name = page
+        self.setTitle(title)
+        if subtitle:
+            self.setSubTitle(subtitle)
+        self.body = QVBoxLayout(self)
+        self.problem = label("", name="pageProblem")
+
+    def finish_layout(self) -> None:
+        self.body.addWidget(self.problem)
+        self.body.addStretch(1)
+
+    def refresh(self) -> None:
+        """Redraw from the flow (after anything changed)."""
+        self.problem.setText(self.flow.problem(self.page_name))
+        self.completeChanged.emit()
+
+    def initializePage(self) -> None:  # noqa: N802 - Qt's name
+        self.flow.go_to(self.page_name)
+        self.refresh()
+
+    def isComplete(self) -> bool:  # noqa: N802 - Qt's name
+        return not self.flow.problem(self.page_name)
+
+    def validatePage(self) -> bool:  # noqa: N802 - Qt's name
+        try:
+            self.flow.leave(self.page_name)
+        except InputError as error:
+            self.problem.setText(error.message)
+            return False
+        return True
+
+    def nextId(self) -> int:  # noqa: N802 - Qt's name
+        pages = self.flow.PAGES
+        index = pages.index(self.page_name)
+        if index == len(pages) - 1:
+            return -1
+        return pages.index(self.flow.next_page(self.page_name))
+
+
+def observer_form(page: FlowPage, *, who: str, place_hint: str = "") -> tuple[QLineEdit, QLineEdit]:
+    """The observer's (or adjuster's) name and the place, kept in the flow as typed."""
+    flow = page.flow
+    form = QFormLayout()
+    observer = QLineEdit(flow.field("observer"))
+    place = QLineEdit(flow.field("place"))
+    if place_hint:
+        place.setPlaceholderText(place_hint)
+    form.addRow(who, observer)
+    form.addRow(page.tr("&Place:"), place)
+    page.body.addLayout(form)
+    observer.textEdited.connect(lambda text: (flow.set_field("observer", text), page.refresh()))
+    place.textEdited.connect(lambda text: flow.set_field("place", text))
+    return observer, place
+
+
+class EntryListPage(FlowPage):
+    """Observations typed one after another: Add (or Enter) records each at once; a wrong one is withdrawn."""
+
+    def __init__(
+        self,
+        flow: SurveyFlow,
+        page: str,
+        title: str,
+        subtitle: str,
+        *,
+        prefix: str,
+        phase: str,
+        editor: EntryEditor,
+        add: Callable[[], object],
+        check: Callable[[], EntryCheck],
+        typed: Callable[[], bool],
+        columns: Sequence[str],
+        row: Callable[[LogObservation], Sequence[str]],
+        count: Callable[[], str],
+    ) -> None:
+        super().__init__(flow, page, title, subtitle)
+        self.prefix, self.phase = prefix, phase
+        self._add, self._check, self._typed, self._row, self._count = add, check, typed, row, count
+        self.editor = editor
+        editor.consume_enter = True
+        editor.set_entry(flow.entry(prefix))
+        editor.changed.connect(self._changed)
+        editor.submitted.connect(self.add)
+        self.add_button = QPushButton(self.tr("&Add this heading"))
+        self.withdraw_button = QPushButton(self.tr("&Withdraw the selected reading"))
+        for button in (self.add_button, self.withdraw_button):
+            button.setAutoDefault(False)
+        self.add_button.clicked.connect(self.add)
+        self.withdraw_button.clicked.connect(self.withdraw)
+        self.count = label("")
+        buttons = QHBoxLayout()
+        buttons.addWidget(self.add_button)
+        buttons.addWidget(self.withdraw_button)
+        buttons.addStretch(1)
+        buttons.addWidget(self.count)
+        self.list = ObservationList(columns)
+        self.body.addWidget(editor)
+        self.body.addLayout(buttons)
+        self.body.addWidget(self.list, 1)
+        self.finish_layout()
+
+    def _changed(self) -> None:
+        self.flow.set_entry(self.prefix, self.editor.entry())
+        self.refresh()
+
+    def add(self) -> None:
+        try:
+            self._add()
+        except InputError as error:
+            self.problem.setText(error.message)
+            return
+        self.editor.set_entry(self.flow.entry(self.prefix))
+        self.editor.first_field().setFocus()
+        self.refresh()
+
+    def withdraw(self) -> None:
+        selected = self.list.selected_id()
+        if selected is not None:
+            self.flow.withdraw(selected)
+            self.refresh()
+
+    def refresh(self) -> None:
+        self.editor.show_check(self._check(), show_problem=self._typed())
+        self.list.show_rows(self.flow.observations(self.phase), self._row)
+        self.count.setText(self._count())
+        super().refresh()
+
+
+class FlowWizard(QWizard):
+    """A QWizard whose pages follow a flow; it remembers where the user is."""
+
+    card_made = Signal(object)  # the new Card
+
+    def __init__(
+        self, flow: SurveyFlow, palettes: PaletteManager, title: str, parent: QWidget | None = None
+    ) -> None:
+        super().__init__(parent)
+        self.flow = flow
+        self.palettes = palettes
+        self.setWindowTitle(title)
+        self.setWizardStyle(QWizard.WizardStyle.ClassicStyle)
+        self.setOption(QWizard.WizardOption.NoBackButtonOnStartPage, True)
+        self.setOption(QWizard.WizardOption.HaveFinishButtonOnEarlyPages, False)
+        self.resize(900, 720)
+        palettes.changed.connect(self._restyle)
+        # Back moves the flow too, so that a resumed wizard opens where the user was
+        self.currentIdChanged.connect(
+            lambda index: index >= 0 and self.flow.go_to(self.flow.PAGES[index])
+        )
+
+    def add_pages(self, pages: Sequence[FlowPage]) -> None:
+        for index, page in enumerate(pages):
+            assert page.page_name == self.flow.PAGES[index]
+            self.setPage(index, page)
+        self.setStartId(self.flow.PAGES.index(self.flow.page))
+        self._restyle(self.palettes.colours)
+
+    def _restyle(self, colours: object) -> None:
+        c = self.palettes.colours
+        self.setStyleSheet(
+            f"QLabel#problem, QLabel#pageProblem {{ color: {c.warning}; font-weight: bold; }}"
+            f"QLabel#warning {{ color: {c.warning}; }}"
+            f"QLabel#formula {{ color: {c.dim_text}; font-family: monospace; }}"
+            f"QLabel#result {{ font-size: 12pt; }}"
+        )
+
+    def accept(self) -> None:
+        try:
+            card = self.flow.finish()
+        except CompassError as error:
+            page = self.currentPage()
+            if isinstance(page, FlowPage):
+                page.problem.setText(str(error))
+            return
+        self.card_made.emit(card)
+        super().accept()

@@ -1,0 +1,526 @@
+"""The full compensation wizard: preparation, Airy's sequence, the residual swing, the fit, the card."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from PySide6.QtCore import QCoreApplication
+from PySide6.QtWidgets import (
+    QCheckBox,
+    QComboBox,
+    QFormLayout,
+    QGroupBox,
+    QHBoxLayout,
+    QLineEdit,
+    QPushButton,
+    QSpinBox,
+    QStackedWidget,
+    QTableWidgetItem,
+    QWidget,
+)
+
+from compass_gui.core.angles import format_deviation, format_heading
+from compass_gui.core.coefficients import COEFFICIENT_NAMES, ShieldingConstants
+from compass_gui.core.errors import CompassError, InputError
+from compass_gui.core.records import Correctors, MagnetSet
+from compass_gui.store.settings import RESIDUAL_TOLERANCE_DEG
+from compass_gui.survey.full import (
+    AIRY_SEQUENCE,
+    CHECKLIST,
+    RESIDUAL_HEADINGS_NEEDED,
+    FullCompensationFlow,
+)
+from compass_gui.ui.palettes import PaletteManager
+from compass_gui.ui.plots import DeviationPlot
+from compass_gui.ui.wizards.common import (
+    EntryEditor,
+    EntryListPage,
+    FlowPage,
+    FlowWizard,
+    ObservationList,
+    label,
+    observer_form,
+)
+from compass_gui.ui.wizards.lambda_wizard import ReadingsPage
+
+__all__ = ["FullWizard", "MagnetSetEditor"]
+
+_CORRECTOR = {"B": "fore-and-aft magnets (B)", "C": "athwartship magnets (C)", "D": "spheres (D)"}
+
+
+class MagnetSetEditor(QWidget):
+    """Count, size, position and red-end direction of one set of corrector magnets."""
+
+    def __init__(
+        self, directions: tuple[str, str], magnets: MagnetSet, parent: QWidget | None = None
+    ) -> None:
+        super().__init__(parent)
+        layout = QHBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        self.count = QSpinBox()
+        self.count.setRange(0, 20)
+        self.count.setValue(magnets.count)
+        self.size = QLineEdit(magnets.size)
+        self.size.setPlaceholderText(self.tr("size, e.g. 10 cm"))
+        self.position = QLineEdit(magnets.position)
+        self.position.setPlaceholderText(self.tr("tray / distance below the card"))
+        self.red_end = QComboBox()
+        self.red_end.addItem("—", "")
+        for direction in directions:
+            self.red_end.addItem(self.tr("red end {d}").format(d=direction), direction)
+        self.red_end.setCurrentIndex(max(self.red_end.findData(magnets.red_end), 0))
+        for widget in (self.count, self.size, self.position, self.red_end):
+            layout.addWidget(widget)
+
+    def value(self) -> MagnetSet:
+        return MagnetSet(
+            self.count.value(),
+            self.size.text().strip(),
+            self.position.text().strip(),
+            str(self.red_end.currentData()),
+        )
+
+
+class _Start(FlowPage):
+    def __init__(self, flow: FullCompensationFlow) -> None:
+        super().__init__(
+            flow,
+            "start",
+            self.tr("Full compensation"),
+            self.tr(
+                "All five coefficients: reduce the deviation with the correctors by Airy's sequence, swing for the residual deviation, issue the card."
+            ),
+        )
+        card = flow.card
+        previous = (
+            self.tr("Previous card: {date} ({kind}).").format(
+                date=card.issued.isoformat(), kind=card.kind
+            )
+            if card
+            else self.tr("No previous card.")
+        )
+        self.body.addWidget(
+            label(f"<b>{flow.vessel.name}</b> — {flow.compass.label}<br>{previous}")
+        )
+        self.observer, self.place = observer_form(
+            self, who=self.tr("&Adjuster:"), place_hint=self.tr("swinging ground, roads")
+        )
+        self.finish_layout()
+
+
+class _Checklist(FlowPage):
+    def __init__(self, flow: FullCompensationFlow) -> None:
+        super().__init__(
+            flow, "checklist", self.tr("Preparation"), self.tr("Tick each when it is done.")
+        )
+        texts = {
+            "binnacle": self.tr("Binnacle secure, lubber line on the fore-and-aft line"),
+            "flinders": self.tr("Flinders bar set (length recorded)"),
+            "spheres": self.tr("Spheres set and free of permanent magnetism"),
+            "heeling": self.tr("Heeling magnet set"),
+            "keel": self.tr("Ship upright, on an even keel"),
+            "iron": self.tr("No moving iron near the compass (cranes, derricks, boats, cargo)"),
+        }
+        ticked = flow.state.get("checklist", {})
+        self.boxes: dict[str, QCheckBox] = {}
+        for key, _ in CHECKLIST:
+            box = QCheckBox(texts[key])
+            box.setChecked(bool(ticked.get(key)))
+            box.toggled.connect(lambda on, k=key: (flow.tick(k, on), self.refresh()))
+            self.boxes[key] = box
+            self.body.addWidget(box)
+        self.finish_layout()
+
+
+class _Airy(FlowPage):
+    def __init__(self, flow: FullCompensationFlow) -> None:
+        super().__init__(
+            flow,
+            "airy",
+            self.tr("Airy's sequence"),
+            self.tr(
+                "On each heading: steady on the magnetic heading, observe, then move the corrector as asked."
+            ),
+        )
+        self.step_label = label("", name="result")
+        self.editor = EntryEditor(with_readings=False)
+        self.editor.consume_enter = True
+        self.editor.set_entry(flow.entry("airy"))
+        self.editor.changed.connect(self._changed)
+        self.editor.submitted.connect(self.observe)
+        self.observe_button = QPushButton(self.tr("&Record the deviation"))
+        self.observe_button.setAutoDefault(False)
+        self.observe_button.clicked.connect(self.observe)
+        self.instruction = label("", name="result")
+        self.positions = QStackedWidget()
+        self.b_editor = MagnetSetEditor(("forward", "aft"), flow.magnet_set("b_magnets"))
+        self.c_editor = MagnetSetEditor(("starboard", "port"), flow.magnet_set("c_magnets"))
+        self.spheres = QLineEdit(flow.correctors().spheres)
+        self.spheres.setPlaceholderText(
+            self.tr("size and distance, e.g. 2 × 12 cm, 31 cm from the card")
+        )
+        for widget in (self.b_editor, self.c_editor, self.spheres):
+            self.positions.addWidget(widget)
+        self.done_button = QPushButton(self.tr("Corrector &set — next step"))
+        self.not_moved_button = QPushButton(self.tr("Corrector &not moved"))
+        self.skip_button = QPushButton(self.tr("S&kip the rest of the sequence"))
+        for button in (self.done_button, self.not_moved_button, self.skip_button):
+            button.setAutoDefault(False)
+        self.done_button.clicked.connect(lambda: self.confirm(True))
+        self.not_moved_button.clicked.connect(lambda: self.confirm(False))
+        self.skip_button.clicked.connect(self.skip)
+        self.position_box = QGroupBox(self.tr("Position of the corrector now"))
+        box = QFormLayout(self.position_box)
+        box.addRow(self.positions)
+        buttons = QHBoxLayout()
+        buttons.addWidget(self.done_button)
+        buttons.addWidget(self.not_moved_button)
+        box.addRow(buttons)
+        self.history = ObservationList(
+            [
+                self.tr("Heading"),
+                self.tr("Observed"),
+                self.tr("Corrector"),
+                self.tr("Change"),
+                self.tr("Set"),
+            ]
+        )
+        row = QHBoxLayout()
+        row.addWidget(self.observe_button)
+        row.addStretch(1)
+        row.addWidget(self.skip_button)
+        for item in (self.step_label, self.editor):
+            self.body.addWidget(item)
+        self.body.addLayout(row)
+        self.body.addWidget(self.instruction)
+        self.body.addWidget(self.position_box)
+        self.body.addWidget(self.history)
+        self.finish_layout()
+
+    def _changed(self) -> None:
+        self.flow.set_entry("airy", self.editor.entry())
+        self.refresh()
+
+    def observe(self) -> None:
+        try:
+            self.flow.observe_airy()  # type: ignore[attr-defined]
+        except InputError as error:
+            self.problem.setText(error.message)
+            return
+        self.editor.set_entry(self.flow.entry("airy"))
+        self.refresh()
+
+    def confirm(self, adjusted: bool) -> None:
+        flow: FullCompensationFlow = self.flow  # type: ignore[assignment]
+        instruction = flow.pending_instruction()
+        if instruction is None:
+            return
+        key = {"B": "b_magnets", "C": "c_magnets", "D": "spheres"}[instruction.step.coefficient]
+        value: Any = (
+            self.spheres.text().strip()
+            if key == "spheres"
+            else (self.b_editor if key == "b_magnets" else self.c_editor).value().as_dict()
+        )
+        flow.confirm_airy({key: value}, adjusted=adjusted)
+        self.editor.first_field().setFocus()
+        self.refresh()
+
+    def skip(self) -> None:
+        try:
+            self.flow.skip_airy()  # type: ignore[attr-defined]
+        except InputError as error:
+            self.problem.setText(error.message)
+            return
+        self.refresh()
+
+    def refresh(self) -> None:
+        flow: FullCompensationFlow = self.flow  # type: ignore[assignment]
+        step = flow.airy_step()
+        pending = flow.pending_instruction()
+        if step is None:
+            self.step_label.setText(self.tr("Airy's sequence is done. Next: the residual swing."))
+        else:
+            number = AIRY_SEQUENCE.index(step) + 1
+            part = self.tr("all") if step.fraction == 1.0 else self.tr("half")
+            self.step_label.setText(
+                self.tr(
+                    "Step {n} of {total}: steady on <b>magnetic {heading:03.0f}° ({name})</b>. The {corrector} remove {part} of the deviation. Expected here: about {expected}."
+                ).format(
+                    n=number,
+                    total=len(AIRY_SEQUENCE),
+                    heading=step.magnetic_deg,
+                    name=step.name,
+                    corrector=self.tr(_CORRECTOR[step.coefficient]),
+                    part=part,
+                    expected=format_deviation(flow.predicted(step.magnetic_deg)),
+                )
+            )
+        observing = step is not None and pending is None
+        self.editor.setEnabled(observing)
+        self.observe_button.setEnabled(observing)
+        self.skip_button.setEnabled(pending is None and step is not None)
+        self.position_box.setVisible(pending is not None)
+        if pending is not None:
+            self.positions.setCurrentIndex({"B": 0, "C": 1, "D": 2}[pending.step.coefficient])
+            self.instruction.setText(
+                self.tr(
+                    "Observed {observed} (compass {compass}). Remove {part}, {remove}, with the {corrector}: {advice}. Set it until the compass reads <b>{target}</b>; then record the corrector's position."
+                ).format(
+                    observed=format_deviation(pending.observed_deg),
+                    compass=format_heading(pending.compass_deg),
+                    part=self.tr("all") if pending.step.fraction == 1.0 else self.tr("half"),
+                    remove=format_deviation(pending.remove_deg),
+                    corrector=self.tr(_CORRECTOR[pending.step.coefficient]),
+                    advice=pending.advice.describe(),
+                    target=format_heading(pending.target_compass_deg),
+                )
+            )
+        else:
+            self.instruction.setText("")
+        if observing:
+            self.editor.show_check(
+                flow.check_airy_entry(), show_problem=bool(flow.entry("airy").text("compass"))
+            )
+        rows = flow.airy_history()
+        self.history.setRowCount(len(rows))
+        for index, (instruction, record) in enumerate(rows):
+            cells = (
+                f"{instruction.step.magnetic_deg:03.0f}° {instruction.step.name}",
+                format_deviation(instruction.observed_deg),
+                self.tr(_CORRECTOR[instruction.step.coefficient]),
+                format_deviation(instruction.advice.change_deg)
+                if record.get("adjusted", True)
+                else self.tr("not moved"),
+                self.tr("yes") if record.get("confirmed") else self.tr("…"),
+            )
+            for column, text in enumerate(cells):
+                self.history.setItem(index, column, QTableWidgetItem(text))
+        super().refresh()
+
+
+def _tr(text: str) -> str:
+    return QCoreApplication.translate("FullWizard", text)
+
+
+def _swing_page(flow: FullCompensationFlow) -> EntryListPage:
+    return EntryListPage(
+        flow,
+        "swing",
+        _tr("Residual swing"),
+        _tr(
+            "The deviation on at least eight headings — any headings, more is better — with the deflector's readings if you have them."
+        ),
+        prefix="swing",
+        phase="residual",
+        editor=EntryEditor(with_readings=True, readings_optional=True),
+        add=flow.add_swing,
+        check=flow.check_swing_entry,
+        typed=lambda: bool(flow.entry("swing").text("compass")),
+        columns=[_tr("Compass"), _tr("Deviation"), _tr("From"), _tr("Deflector"), _tr("Note")],
+        row=lambda o: (
+            format_heading(o.compass_deg),  # type: ignore[arg-type]
+            format_deviation(o.deviation_deg),  # type: ignore[arg-type]
+            o.source,
+            " ".join(f"{v:g}" for v in o.forces),
+            o.note,
+        ),
+        count=lambda: _tr("{done} headings (at least {needed})").format(
+            done=flow.headings_done(), needed=RESIDUAL_HEADINGS_NEEDED
+        ),
+    )
+
+
+class _Fit(FlowPage):
+    def __init__(self, flow: FullCompensationFlow, palettes: PaletteManager) -> None:
+        super().__init__(
+            flow,
+            "fit",
+            self.tr("The coefficients"),
+            self.tr(
+                "The exact coefficients fitted to the residual swing, with their standard errors."
+            ),
+        )
+        self.numbers = label("", name="result")
+        self.plot = DeviationPlot(palettes)
+        self.residuals = ObservationList(
+            [
+                self.tr("Compass"),
+                self.tr("Observed"),
+                self.tr("Fitted"),
+                self.tr("Residual"),
+                self.tr(""),
+            ]
+        )
+        self.body.addWidget(self.numbers)
+        row = QHBoxLayout()
+        row.addWidget(self.plot, 3)
+        row.addWidget(self.residuals, 2)
+        self.body.addLayout(row, 1)
+        self.finish_layout()
+
+    def initializePage(self) -> None:  # noqa: N802 - Qt's name
+        flow: FullCompensationFlow = self.flow  # type: ignore[assignment]
+        try:
+            fit = flow.fit()
+        except CompassError as error:
+            self.numbers.setText(str(error))
+            super().initializePage()
+            return
+        exact = fit.coefficients.degrees()
+        harmonics = fit.harmonics.as_dict()
+        std = fit.std_deg
+        cells = "".join(
+            f"<tr><td><b>{n}</b></td><td align=right>{format_deviation(exact[n], 2)}</td><td align=right>{f'± {std[n]:.2f}°' if std else ''}</td><td align=right>{format_deviation(harmonics[n], 2)}</td></tr>"
+            for n in COEFFICIENT_NAMES
+        )
+        lines = [
+            f"<table cellspacing=5><tr><th></th><th>{self.tr('exact')}</th><th></th><th>{self.tr('harmonics')}</th></tr>{cells}</table>"
+        ]
+        if fit.lam is not None:
+            k = ShieldingConstants.from_coefficients(fit.coefficients).as_dict()
+            lam_std = f" ± {fit.lambda_std:.4f}" if fit.lambda_std is not None else ""
+            lines.append(
+                self.tr(
+                    "λ = {lam:.4f}{std}; M {M:+.2f}°, N {N:.4f}, U {U:+.2f}°, V {V:.4f}"
+                ).format(lam=fit.lam, std=lam_std, **k)
+            )
+        if fit.sigma_deg is not None:
+            lines.append(
+                self.tr("σ of one deviation {sigma:.2f}° ({dof} degrees of freedom)").format(
+                    sigma=fit.sigma_deg, dof=fit.dof
+                )
+            )
+        lines += [f"⚠ {w}" for w in fit.warnings]
+        if not fit.warnings:
+            lines.append(self.tr("No warnings: the swing is well spread and every reading fits."))
+        self.numbers.setText("<br>".join(lines))
+        self.plot.show_curve(
+            fit.model, flow.swing_observations(), flow.log.setting(RESIDUAL_TOLERANCE_DEG)
+        )
+        rows = flow.residual_table()
+        self.residuals.setRowCount(len(rows))
+        for index, (compass, observed, fitted, residual, suspect) in enumerate(rows):
+            for column, text in enumerate(
+                (
+                    format_heading(compass),
+                    format_deviation(observed, 2),
+                    format_deviation(fitted, 2),
+                    format_deviation(residual, 2),
+                    self.tr("suspect") if suspect else "",
+                )
+            ):
+                self.residuals.setItem(index, column, QTableWidgetItem(text))
+        super().initializePage()
+
+
+class _Correctors(FlowPage):
+    def __init__(self, flow: FullCompensationFlow) -> None:
+        super().__init__(
+            flow,
+            "correctors",
+            self.tr("Final corrector positions"),
+            self.tr("As they are now: they go on the card."),
+        )
+        self.form = QFormLayout()
+        self.body.addLayout(self.form)
+        self.b_editor: MagnetSetEditor | None = None
+        self.finish_layout()
+
+    def initializePage(self) -> None:  # noqa: N802 - Qt's name
+        flow: FullCompensationFlow = self.flow  # type: ignore[assignment]
+        while self.form.rowCount():
+            self.form.removeRow(0)
+        correctors = flow.correctors()
+        self.b_editor = MagnetSetEditor(("forward", "aft"), correctors.b_magnets)
+        self.c_editor = MagnetSetEditor(("starboard", "port"), correctors.c_magnets)
+        self.spheres = QLineEdit(correctors.spheres)
+        self.flinders = QLineEdit(correctors.flinders_bar)
+        self.flinders.setPlaceholderText(self.tr("length, e.g. 15 cm forward"))
+        self.heeling = QLineEdit(correctors.heeling_magnet)
+        self.heeling.setPlaceholderText(self.tr("e.g. 1, red end up, 26 cm below the card"))
+        self.note = QLineEdit(correctors.note)
+        self.form.addRow(self.tr("Fore-and-aft magnets (B):"), self.b_editor)
+        self.form.addRow(self.tr("Athwartship magnets (C):"), self.c_editor)
+        self.form.addRow(self.tr("&Spheres (D):"), self.spheres)
+        self.form.addRow(self.tr("&Flinders bar:"), self.flinders)
+        self.form.addRow(self.tr("&Heeling magnet:"), self.heeling)
+        self.form.addRow(self.tr("N&ote:"), self.note)
+        super().initializePage()
+
+    def validatePage(self) -> bool:  # noqa: N802 - Qt's name
+        flow: FullCompensationFlow = self.flow  # type: ignore[assignment]
+        if self.b_editor is not None:
+            flow.set_correctors(
+                Correctors(
+                    self.b_editor.value(),
+                    self.c_editor.value(),
+                    self.spheres.text().strip(),
+                    self.flinders.text().strip(),
+                    self.heeling.text().strip(),
+                    self.note.text().strip(),
+                )
+            )
+        return super().validatePage()
+
+
+class _Finish(FlowPage):
+    def __init__(self, flow: FullCompensationFlow) -> None:
+        super().__init__(
+            flow,
+            "finish",
+            self.tr("The new card"),
+            self.tr("Finish issues the card; the previous one stays in the log."),
+        )
+        self.summary = label("", name="result")
+        self.notes = QLineEdit(flow.field("notes"))
+        self.notes.textEdited.connect(lambda text: flow.set_field("notes", text))
+        form = QFormLayout()
+        form.addRow(self.tr("&Notes:"), self.notes)
+        self.body.addWidget(self.summary)
+        self.body.addLayout(form)
+        self.finish_layout()
+
+    def initializePage(self) -> None:  # noqa: N802 - Qt's name
+        try:
+            card = self.flow.new_card()
+        except CompassError as error:
+            self.summary.setText(str(error))
+        else:
+            self.summary.setText(
+                self.tr("Valid until <b>{date}</b>.<br>{notes}").format(
+                    date=card.valid_until.isoformat(), notes=card.notes
+                )
+            )  # type: ignore[union-attr]
+        super().initializePage()
+
+
+class FullWizard(FlowWizard):
+    def __init__(
+        self, flow: FullCompensationFlow, palettes: PaletteManager, parent: QWidget | None = None
+    ) -> None:
+        super().__init__(
+            flow,
+            palettes,
+            self.tr("Full compensation — {compass}").format(compass=flow.compass.label),
+            parent,
+        )
+        shore = ReadingsPage(
+            flow,  # type: ignore[arg-type]
+            "shore",
+            self.tr("The deflector ashore (optional)"),
+            self.tr(
+                "For λ: read the deflector ashore, away from iron; then read it aboard with each heading of the swing. Leave empty to skip."
+            ),
+        )
+        self.add_pages(
+            [
+                _Start(flow),
+                _Checklist(flow),
+                _Airy(flow),
+                shore,
+                _swing_page(flow),
+                _Fit(flow, palettes),
+                _Correctors(flow),
+                _Finish(flow),
+            ]
+        )

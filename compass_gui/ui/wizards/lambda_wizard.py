@@ -1,0 +1,276 @@
+"""The λ wizard: the deflector ashore, then aboard on eight headings."""
+
+from __future__ import annotations
+
+import numpy as np
+import pyqtgraph as pg
+from PySide6.QtCore import QCoreApplication
+from PySide6.QtWidgets import QFormLayout, QHBoxLayout, QLineEdit, QPushButton, QWidget
+
+from compass_gui.core.angles import format_deviation, format_heading
+from compass_gui.core.errors import CompassError, InputError
+from compass_gui.core.model import DeviationModel
+from compass_gui.core.shielding import LAMBDA_REQUIRED_REL
+from compass_gui.survey.shielding_flow import SHIP_HEADINGS_NEEDED, LambdaFlow
+from compass_gui.ui.palettes import PaletteManager
+from compass_gui.ui.plots import style_axes
+from compass_gui.ui.wizards.common import (
+    EntryEditor,
+    EntryListPage,
+    FlowPage,
+    FlowWizard,
+    ObservationList,
+    enter_records,
+    label,
+    observer_form,
+)
+
+__all__ = ["LambdaWizard", "ReadingsPage"]
+
+
+class _Start(FlowPage):
+    def __init__(self, flow: LambdaFlow) -> None:
+        super().__init__(
+            flow,
+            "start",
+            self.tr("λ from the deflector"),
+            self.tr(
+                "The shielding coefficient λ must be known to 0.8 % for single-heading updates."
+            ),
+        )
+        card = flow.card
+        assert card is not None
+        lam = f"{card.lam:.4f}" if card.lam is not None else self.tr("not determined")
+        self.body.addWidget(
+            label(
+                self.tr("<b>{vessel}</b> — {compass}<br>Card of {date}; λ now {lam}.").format(
+                    vessel=flow.vessel.name,
+                    compass=flow.compass.label,
+                    date=card.issued.isoformat(),
+                    lam=lam,
+                )
+            )
+        )
+        self.observer, self.place = observer_form(self, who=self.tr("&Observer:"))
+        self.finish_layout()
+
+
+class ReadingsPage(FlowPage):
+    """Shore readings: type one or several, Add (or Enter); each is in the log at once."""
+
+    def __init__(
+        self, flow: LambdaFlow, page: str = "shore", title: str = "", subtitle: str = ""
+    ) -> None:
+        super().__init__(
+            flow,
+            page,
+            title or self.tr("The deflector ashore"),
+            subtitle
+            or self.tr(
+                "Read the deflector ashore, away from any iron, as many times as you like; the readings are averaged."
+            ),
+        )
+        row = QHBoxLayout()
+        self.entry = QLineEdit(flow.field("shore_entry"))
+        self.entry.setPlaceholderText("44.4 44.5")
+        self.entry.textEdited.connect(
+            lambda text: (flow.set_field("shore_entry", text), self.refresh())
+        )
+        enter_records(self.entry, self.add)
+        self.add_button = QPushButton(self.tr("&Add reading"))
+        self.add_button.setAutoDefault(False)
+        self.add_button.clicked.connect(self.add)
+        row.addWidget(label(self.tr("Shore &reading(s):")))
+        row.addWidget(self.entry, 1)
+        row.addWidget(self.add_button)
+        self.body.addLayout(row)
+        self.list = ObservationList([self.tr("Entered"), self.tr("Readings")])
+        self.summary = label("", name="result")
+        self.body.addWidget(self.list)
+        self.body.addWidget(self.summary)
+        self.finish_layout()
+
+    def add(self) -> None:
+        try:
+            self.flow.add_shore()  # type: ignore[attr-defined]
+        except InputError as error:
+            self.problem.setText(error.message)
+            return
+        self.entry.clear()
+        self.refresh()
+
+    def refresh(self) -> None:
+        flow = self.flow
+        self.list.show_rows(
+            flow.observations("shore"),
+            lambda o: (o.entered.strftime("%H:%M"), " ".join(f"{v:g}" for v in o.forces)),
+        )
+        shore = flow.shore_readings()
+        if shore is None:
+            self.summary.setText("")
+        else:
+            spread = f", spread {shore.spread:.2f}" if shore.spread is not None else ""
+            self.summary.setText(
+                self.tr("Shore: mean {mean:.2f} of {n} reading(s){spread}.").format(
+                    mean=shore.mean, n=len(shore.values), spread=spread
+                )
+            )
+        super().refresh()
+
+
+def _tr(text: str) -> str:
+    return QCoreApplication.translate("LambdaWizard", text)
+
+
+def _ship_page(flow: LambdaFlow) -> EntryListPage:
+    return EntryListPage(
+        flow,
+        "ship",
+        _tr("The deflector aboard"),
+        _tr(
+            "On eight headings spread round the compass: the compass heading and the deflector's reading(s); the deviation if known (the card predicts it otherwise)."
+        ),
+        prefix="ship",
+        phase="ship",
+        editor=EntryEditor(with_readings=True, readings_optional=False, deviation_optional=True),
+        add=flow.add_ship,
+        check=flow.check_ship_entry,
+        typed=lambda: any(flow.entry("ship").text(n) for n in ("compass", "readings")),
+        columns=[_tr("Compass"), _tr("Readings"), _tr("Mean"), _tr("Deviation"), _tr("Note")],
+        row=lambda o: (
+            format_heading(o.compass_deg, 1),  # type: ignore[arg-type]
+            " ".join(f"{v:g}" for v in o.forces),
+            f"{o.force:.2f}" if o.force else "",
+            format_deviation(o.deviation_deg) if o.deviation_deg is not None else _tr("card"),
+            o.note,
+        ),
+        count=lambda: _tr("{done} of {needed} headings").format(
+            done=flow.headings_done(), needed=SHIP_HEADINGS_NEEDED
+        ),
+    )
+
+
+class _Result(FlowPage):
+    def __init__(self, flow: LambdaFlow, palettes: PaletteManager) -> None:
+        super().__init__(
+            flow,
+            "result",
+            self.tr("λ"),
+            self.tr("By the exact fit on eq. (4) and by the seed's mean ΣH_k/(nH)."),
+        )
+        self.palettes = palettes
+        self.numbers = label("", name="result")
+        self.plot = pg.PlotWidget()
+        item = self.plot.getPlotItem()
+        item.setLabel("bottom", self.tr("Compass heading"), units="°")
+        item.setLabel("left", "H_k / H")
+        item.getAxis("left").enableAutoSIPrefix(False)
+        item.getAxis("bottom").setTicks([[(h, f"{h % 360:03d}") for h in range(0, 361, 45)]])
+        item.setMenuEnabled(False)
+        item.hideButtons()
+        self.curve = item.plot([], [])
+        self.points = pg.ScatterPlotItem(size=9)
+        item.addItem(self.points)
+        self.plot.setMinimumHeight(200)
+        self.body.addWidget(self.numbers)
+        self.body.addWidget(self.plot, 1)
+        self.finish_layout()
+
+    def initializePage(self) -> None:  # noqa: N802 - Qt's name
+        flow: LambdaFlow = self.flow  # type: ignore[assignment]
+        colours = self.palettes.colours
+        self.plot.setBackground(colours.plot_background)
+        style_axes(self.plot.getPlotItem(), colours)
+        try:
+            fit = flow.result()
+        except CompassError as error:
+            self.numbers.setText(str(error))
+            super().initializePage()
+            return
+        relative = fit.relative_std
+        verdict = (
+            self.tr(
+                "<b>Known well enough</b> for single-heading updates (better than {limit:.1f} %)."
+            )
+            if fit.adequate
+            else self.tr(
+                "<b>Not known well enough</b> for single-heading updates (needs {limit:.1f} %): read the deflector again, more carefully, or on more headings."
+            )
+        ).format(limit=100 * LAMBDA_REQUIRED_REL)
+        std = (
+            self.tr(" ± {std:.4f} ({rel:.2f} %)").format(std=fit.lambda_std, rel=100 * relative)
+            if relative is not None
+            else ""
+        )
+        self.numbers.setText(
+            self.tr(
+                "λ exact = <b>{lam:.4f}</b>{std}<br>λ by the seed's mean = {mean:.4f} (differs by {diff:+.2f} %)<br>Shore reading {shore:.2f}{spread}<br>{verdict}"
+            ).format(
+                lam=fit.lam,
+                std=std,
+                mean=fit.lambda_mean,
+                diff=100 * fit.mean_error_rel,
+                shore=fit.shore.mean,
+                spread=self.tr(", spread {s:.2f}").format(s=fit.shore.spread)
+                if fit.shore.spread is not None
+                else "",
+                verdict=verdict,
+            )
+            + "".join(f"<br>⚠ {w}" for w in fit.warnings)
+        )
+        headings = np.arange(0.0, 360.5, 2.0)
+        _, h = DeviationModel(fit.coefficients).deviation_by_compass(headings)
+        self.curve.setData(headings, fit.lam * h, pen=pg.mkPen(colours.curve, width=2))
+        observations = flow.ship_observations()
+        self.points.setData(
+            [o.compass_deg for o in observations],
+            list(flow.ratios()),
+            brush=pg.mkBrush(colours.points),
+            pen=pg.mkPen(colours.points),
+        )
+        super().initializePage()
+
+
+class _Finish(FlowPage):
+    def __init__(self, flow: LambdaFlow) -> None:
+        super().__init__(
+            flow,
+            "finish",
+            self.tr("The card with λ"),
+            self.tr(
+                "Finish stores λ on a new version of the compass's current card; the old one stays."
+            ),
+        )
+        self.summary = label("", name="result")
+        self.notes = QLineEdit(flow.field("notes"))
+        self.notes.textEdited.connect(lambda text: flow.set_field("notes", text))
+        form = QFormLayout()
+        form.addRow(self.tr("&Notes:"), self.notes)
+        self.body.addWidget(self.summary)
+        self.body.addLayout(form)
+        self.finish_layout()
+
+    def initializePage(self) -> None:  # noqa: N802 - Qt's name
+        self.summary.setText(self.flow.new_card().notes)
+        super().initializePage()
+
+
+class LambdaWizard(FlowWizard):
+    def __init__(
+        self, flow: LambdaFlow, palettes: PaletteManager, parent: QWidget | None = None
+    ) -> None:
+        super().__init__(
+            flow,
+            palettes,
+            self.tr("λ from the deflector — {compass}").format(compass=flow.compass.label),
+            parent,
+        )
+        self.add_pages(
+            [
+                _Start(flow),
+                ReadingsPage(flow),
+                _ship_page(flow),
+                _Result(flow, palettes),
+                _Finish(flow),
+            ]
+        )

@@ -1,0 +1,394 @@
+"""The single-heading update wizard: the officer on the leading line, ten minutes, one heading."""
+
+from __future__ import annotations
+
+from PySide6.QtWidgets import (
+    QButtonGroup,
+    QFormLayout,
+    QGridLayout,
+    QLineEdit,
+    QRadioButton,
+    QWidget,
+)
+
+from compass_gui.core.angles import format_deviation, format_heading
+from compass_gui.core.coefficients import ShieldingConstants
+from compass_gui.core.errors import CompassError
+from compass_gui.core.model import DeviationModel
+from compass_gui.core.swing import Observation
+from compass_gui.survey.correctors import Advice
+from compass_gui.survey.update import ERROR_FIELDS, UpdateFlow
+from compass_gui.ui.palettes import PaletteManager
+from compass_gui.ui.plots import DeviationPlot
+from compass_gui.ui.wizards.common import EntryEditor, FlowPage, FlowWizard, label
+
+__all__ = ["UpdateWizard"]
+
+
+def advice_text(page: QWidget, item: Advice) -> str:
+    """A corrector's move in plain words (translated)."""
+    amount = f"{abs(item.change_deg):.1f}°"
+    if item.negligible:
+        return page.tr("{c}: no change needed.").format(c=item.coefficient)
+    corrector = (
+        page.tr("fore-and-aft magnets")
+        if item.coefficient == "B"
+        else page.tr("athwartship magnets")
+    )
+    verb = page.tr("reduce") if item.change_deg < 0 else page.tr("increase")
+    directions = {
+        "forward": page.tr("forward"),
+        "aft": page.tr("aft"),
+        "port": page.tr("to port"),
+        "starboard": page.tr("to starboard"),
+    }
+    return page.tr(
+        "<b>{c}: {verb} by {amount}</b> (Δ{c} = {delta}). With a corrector scale in degrees: {move} its reading by {amount}. "
+        "With loose magnets: strengthen the {corrector} laid red end {strong} (raise them or add one), "
+        "or weaken those laid red end {weak} (lower them or take one out)."
+    ).format(
+        c=item.coefficient,
+        verb=verb,
+        amount=amount,
+        delta=format_deviation(item.change_deg, 2),
+        move=page.tr("lower") if item.change_deg < 0 else page.tr("raise"),
+        corrector=corrector,
+        strong=directions[item.strengthen],
+        weak=directions[item.weaken],
+    )
+
+
+class _Start(FlowPage):
+    def __init__(self, flow: UpdateFlow) -> None:
+        super().__init__(
+            flow,
+            "start",
+            self.tr("Single-heading update of B and C"),
+            self.tr(
+                "Restore the card's B and C on whatever heading the ship is on, typically on the leading line leaving port."
+            ),
+        )
+        card = flow.card
+        assert card is not None
+        c = card.coefficients.degrees()
+        k = ShieldingConstants.from_coefficients(card.coefficients).as_dict()
+        self.body.addWidget(
+            label(
+                self.tr(
+                    "<b>{vessel}</b> — {compass}<br>Card of {date}: A {A}, D {D}, E {E}, λ {lam:.4f}; "
+                    "the card's B<sub>T</sub> {B}, C<sub>T</sub> {C}.<br>M {M:+.2f}°, N {N:.4f}, U {U:+.2f}°, V {V:.4f}."
+                ).format(
+                    vessel=flow.vessel.name,
+                    compass=flow.compass.label,
+                    date=card.issued.isoformat(),
+                    A=format_deviation(c["A"], 2),
+                    D=format_deviation(c["D"], 2),
+                    E=format_deviation(c["E"], 2),
+                    B=format_deviation(c["B"], 2),
+                    C=format_deviation(c["C"], 2),
+                    lam=card.lam,
+                    **k,
+                )
+            )
+        )
+        form = QFormLayout()
+        self.observer = QLineEdit(flow.field("observer"))
+        self.place = QLineEdit(flow.field("place"))
+        self.place.setPlaceholderText(self.tr("e.g. leading line 063°, Gdańsk outer port"))
+        form.addRow(self.tr("&Observer:"), self.observer)
+        form.addRow(self.tr("&Place:"), self.place)
+        self.body.addLayout(form)
+        self.observer.textEdited.connect(
+            lambda text: (flow.set_field("observer", text), self.refresh())
+        )
+        self.place.textEdited.connect(lambda text: flow.set_field("place", text))
+        self.finish_layout()
+
+
+class _Shore(FlowPage):
+    def __init__(self, flow: UpdateFlow) -> None:
+        super().__init__(
+            flow,
+            "shore",
+            self.tr("The deflector ashore"),
+            self.tr(
+                "Read the same deflector ashore, away from any iron. Several readings are averaged."
+            ),
+        )
+        form = QFormLayout()
+        self.readings = QLineEdit(flow.field("shore_readings"))
+        self.readings.setPlaceholderText("44.4 44.5 44.3")
+        form.addRow(self.tr("Shore &readings:"), self.readings)
+        self.body.addLayout(form)
+        self.readings.textEdited.connect(
+            lambda text: (flow.set_field("shore_readings", text), self.refresh())
+        )
+        self.finish_layout()
+
+
+class _Observation(FlowPage):
+    def __init__(self, flow: UpdateFlow) -> None:
+        super().__init__(
+            flow,
+            "observation",
+            self.tr("The observation"),
+            self.tr("Steady on the heading; observe the deviation and read the deflector aboard."),
+        )
+        self.editor = EntryEditor(with_readings=True, readings_optional=False)
+        self.editor.set_entry(flow.entry("update"))
+        self.editor.changed.connect(self._changed)
+        self.body.addWidget(self.editor)
+        errors = QGridLayout()
+        errors.addWidget(
+            label(self.tr("<b>Errors of the instruments</b> (for m_B, m_C):")), 0, 0, 1, 4
+        )
+        self.errors: dict[str, QLineEdit] = {}
+        titles = {
+            "m_deviation": self.tr("deviation m_δ, °"),
+            "m_force": self.tr("deflector aboard, %"),
+            "m_shore": self.tr("deflector ashore, %"),
+            "m_lambda": self.tr("λ, %"),
+        }
+        for column, (name, default) in enumerate(ERROR_FIELDS.items()):
+            edit = QLineEdit(flow.field(name, default))
+            edit.setObjectName(name)
+            edit.textEdited.connect(lambda text, n=name: (flow.set_field(n, text), self.refresh()))
+            self.errors[name] = edit
+            errors.addWidget(label(titles[name]), 1, column)
+            errors.addWidget(edit, 2, column)
+        self.body.addLayout(errors)
+        self.finish_layout()
+
+    def _changed(self) -> None:
+        self.flow.set_entry("update", self.editor.entry())
+        self.refresh()
+
+    def refresh(self) -> None:
+        self.editor.show_check(self.flow.check_observation())  # type: ignore[attr-defined]
+        super().refresh()
+
+
+class _Result(FlowPage):
+    def __init__(self, flow: UpdateFlow, palettes: PaletteManager) -> None:
+        super().__init__(
+            flow,
+            "result",
+            self.tr("B and C found"),
+            self.tr("Exact by eq. (8); the seed's simplified eq. (12) beside it."),
+        )
+        self.numbers = label("", name="result")
+        self.decision = label("", name="result")
+        self.plot = DeviationPlot(palettes)
+        self.plot.setMinimumHeight(200)
+        self.body.addWidget(self.numbers)
+        self.body.addWidget(self.decision)
+        self.body.addWidget(self.plot, 1)
+        self.body.addWidget(
+            label(
+                self.tr(
+                    "Solid: the card's deviation curve. Dashed: the curve with B and C as found now. The dot: the deviation observed."
+                )
+            )
+        )
+        self.finish_layout()
+
+    def initializePage(self) -> None:  # noqa: N802 - Qt's name
+        flow: UpdateFlow = self.flow  # type: ignore[assignment]
+        try:
+            result = flow.result()
+        except CompassError as error:
+            self.numbers.setText(str(error))
+            super().initializePage()
+            return
+        rows = "".join(
+            f"<tr><td><b>{name}</b></td><td align=right>{format_deviation(found, 2)}</td><td align=right>{format_deviation(simple, 2)}</td>"
+            f"<td align=right>{format_deviation(card, 2)}</td><td align=right><b>{format_deviation(delta, 2)}</b></td><td align=right>± {m:.2f}°</td></tr>"
+            for name, found, simple, card, delta, m in (
+                (
+                    "B",
+                    result.B_deg,
+                    result.simplified_B_deg,
+                    result.card_B_deg,
+                    result.delta_B_deg,
+                    result.m_B_deg,
+                ),
+                (
+                    "C",
+                    result.C_deg,
+                    result.simplified_C_deg,
+                    result.card_C_deg,
+                    result.delta_C_deg,
+                    result.m_C_deg,
+                ),
+            )
+        )
+        self.numbers.setText(
+            self.tr(
+                "<table cellspacing=6><tr><th></th><th>now, exact</th><th>seed (12)</th><th>card</th><th>Δ = card − now</th><th>error</th></tr>{rows}</table>"
+                "M<sub>δ</sub> = {M:.2f}° (eq. 18); H<sub>k</sub>/λH = {ratio:.4f}."
+            ).format(rows=rows, M=result.M_deg, ratio=result.force_ratio)
+        )
+        if result.within_tolerance:
+            text = self.tr(
+                "<b>Within tolerance:</b> if nothing is moved the card is off by at most {change:.1f}° (tolerance {tol:g}°). No adjustment; the card's validity is extended."
+            )
+        else:
+            text = self.tr(
+                "<b>Beyond tolerance:</b> the card is off by up to {change:.1f}° (tolerance {tol:g}°). Restore B and C with the correctors on the next page."
+            )
+        if not result.significant:
+            text += self.tr(" The change is within twice its own error M<sub>δ</sub>.")
+        self.decision.setText(text.format(change=result.table_change_deg, tol=result.tolerance_deg))
+        observation = flow.observations("update")[-1]
+        self.plot.show_curve(
+            DeviationModel(flow.card.coefficients),  # type: ignore[union-attr]
+            [Observation(observation.compass_deg, observation.deviation_deg)],  # type: ignore[arg-type]
+            max(result.tolerance_deg, 1.0),
+            second=DeviationModel(result.measured),
+        )
+        super().initializePage()
+
+
+class _Adjust(FlowPage):
+    def __init__(self, flow: UpdateFlow) -> None:
+        super().__init__(
+            flow,
+            "adjust",
+            self.tr("Restore B and C"),
+            self.tr("Move the B and C correctors; the ship stays on the same heading."),
+        )
+        self.b = label("")
+        self.c = label("")
+        self.expected = label("", name="result")
+        self.moved = QRadioButton(self.tr("I &moved the correctors as asked"))
+        self.not_moved = QRadioButton(
+            self.tr("I &cannot move them now: issue a new table with B and C as found")
+        )
+        group = QButtonGroup(self)
+        group.addButton(self.moved)
+        group.addButton(self.not_moved)
+        for widget in (self.b, self.c, self.expected, self.moved, self.not_moved):
+            self.body.addWidget(widget)
+        self.moved.toggled.connect(lambda on: on and self._choose("yes"))
+        self.not_moved.toggled.connect(lambda on: on and self._choose("no"))
+        self.finish_layout()
+
+    def _choose(self, value: str) -> None:
+        self.flow.set_field("adjusted", value)
+        self.refresh()
+
+    def initializePage(self) -> None:  # noqa: N802 - Qt's name
+        flow: UpdateFlow = self.flow  # type: ignore[assignment]
+        b, c = flow.advice()
+        self.b.setText(advice_text(self, b))
+        self.c.setText(advice_text(self, c))
+        deviation, reading = flow.expected_after_adjustment()
+        compass = flow.observations("update")[-1].compass_deg
+        self.expected.setText(
+            self.tr(
+                "When done, on compass heading {heading} the deviation is the card's {deviation} and the deflector reads about {reading:.1f}."
+            ).format(
+                heading=format_heading(compass, 1),
+                deviation=format_deviation(deviation),
+                reading=reading,  # type: ignore[arg-type]
+            )
+        )
+        self.moved.setChecked(flow.field("adjusted") == "yes")
+        self.not_moved.setChecked(flow.field("adjusted") == "no")
+        super().initializePage()
+
+
+class _Check(FlowPage):
+    def __init__(self, flow: UpdateFlow) -> None:
+        super().__init__(
+            flow,
+            "check",
+            self.tr("Check observation (optional)"),
+            self.tr(
+                "Observe the deviation once more, on this or another heading, to confirm the card. Leave empty to skip."
+            ),
+        )
+        self.editor = EntryEditor(with_readings=False)
+        self.editor.set_entry(flow.entry("check"))
+        self.editor.changed.connect(self._changed)
+        self.verdict = label("", name="result")
+        self.body.addWidget(self.editor)
+        self.body.addWidget(self.verdict)
+        self.finish_layout()
+
+    def _changed(self) -> None:
+        self.flow.set_entry("check", self.editor.entry())
+        self.refresh()
+
+    def refresh(self) -> None:
+        flow: UpdateFlow = self.flow  # type: ignore[assignment]
+        check = flow.check_check()
+        self.editor.show_check(check, show_problem=flow.check_typed())
+        if check.ok and check.deviation_deg is not None and check.compass_deg is not None:
+            expected = flow.expected_deviation(check.compass_deg)
+            self.verdict.setText(
+                self.tr("The card expects {expected} there; observed {observed}.").format(
+                    expected=format_deviation(expected),
+                    observed=format_deviation(check.deviation_deg),
+                )
+            )
+        else:
+            self.verdict.setText("")
+        super().refresh()
+
+
+class _Finish(FlowPage):
+    def __init__(self, flow: UpdateFlow) -> None:
+        super().__init__(
+            flow,
+            "finish",
+            self.tr("The updated card"),
+            self.tr(
+                "Finish makes a new card marked “updated on one heading”; the old card stays in the log."
+            ),
+        )
+        self.summary = label("", name="result")
+        self.notes = QLineEdit(flow.field("notes"))
+        self.notes.setPlaceholderText(self.tr("anything worth keeping (weather, draught, cargo)"))
+        self.notes.textEdited.connect(lambda text: flow.set_field("notes", text))
+        form = QFormLayout()
+        form.addRow(self.tr("&Notes:"), self.notes)
+        self.body.addWidget(self.summary)
+        self.body.addLayout(form)
+        self.finish_layout()
+
+    def initializePage(self) -> None:  # noqa: N802 - Qt's name
+        flow: UpdateFlow = self.flow  # type: ignore[assignment]
+        card = flow.new_card()
+        confirmed = flow.check_confirms()
+        lines = [
+            self.tr("Valid until <b>{date}</b>.").format(date=card.valid_until.isoformat()),  # type: ignore[union-attr]
+            card.notes,
+        ]
+        if confirmed is False:
+            lines.append(self.tr("<b>The check does not confirm the card: swing the ship.</b>"))
+        self.summary.setText("<br>".join(lines))
+        super().initializePage()
+
+
+class UpdateWizard(FlowWizard):
+    def __init__(
+        self, flow: UpdateFlow, palettes: PaletteManager, parent: QWidget | None = None
+    ) -> None:
+        super().__init__(
+            flow,
+            palettes,
+            self.tr("Single-heading update — {compass}").format(compass=flow.compass.label),
+            parent,
+        )
+        self.add_pages(
+            [
+                _Start(flow),
+                _Shore(flow),
+                _Observation(flow),
+                _Result(flow, palettes),
+                _Adjust(flow),
+                _Check(flow),
+                _Finish(flow),
+            ]
+        )
