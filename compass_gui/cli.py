@@ -305,6 +305,50 @@ def cmd_errors(doc: Field, args: argparse.Namespace) -> Document:
     return result
 
 
+def _pdf_target(args: argparse.Namespace) -> Path:
+    target = Path(args.output)
+    if target.is_dir():
+        raise CompassError(f"{args.output}: is a folder; give the PDF's file name")
+    if not target.parent.exists():
+        raise CompassError(f"{args.output}: the folder {target.parent} does not exist")
+    return target
+
+
+def cmd_card(doc: Field, args: argparse.Namespace) -> Document:
+    """The deviation card as a one-page PDF (matplotlib is imported here, only here)."""
+    from compass_gui.core.documents import card_from_document
+    from compass_gui.report.card import card_print, render_card
+    from compass_gui.report.page import write_pdf
+
+    target = _pdf_target(args)
+    card = card_from_document(doc)
+    write_pdf([render_card(card_print(card, step_deg=args.step), args.paper)], target)
+    return {
+        "written": str(target),
+        "pages": 1,
+        "vessel": card.vessel.name,
+        "date": card.card.issued.isoformat(),
+    }
+
+
+def cmd_report(doc: Field, args: argparse.Namespace) -> Document:
+    """The survey report as a PDF, with the card issued (``--card``) as its last page."""
+    from compass_gui.core.documents import card_from_document, survey_from_document
+    from compass_gui.report.page import write_pdf
+    from compass_gui.report.survey import render_report
+
+    target = _pdf_target(args)
+    survey = survey_from_document(doc)
+    card = card_from_document(_read_document(args.card)) if args.card else None
+    pages = render_report(survey, card, paper=args.paper, step_deg=args.step)
+    write_pdf(pages, target)
+    return {"written": str(target), "pages": len(pages), "vessel": survey.vessel.name}
+
+
+def text_written(result: Document) -> str:
+    return f"{result['written']}: {result['pages']} page(s)"
+
+
 def cmd_simulate(doc: Field | None, args: argparse.Namespace) -> Document:
     """A swing observed on a random ship: an input for ``fit`` or ``lambda`` to practise on."""
     rng = np.random.default_rng(args.seed)
@@ -478,6 +522,8 @@ COMMANDS: dict[str, tuple[Handler, Callable[[Document], str]]] = {
     "update": (cmd_update, text_update),
     "errors": (cmd_errors, text_errors),
     "simulate": (cmd_simulate, text_simulate),
+    "card": (cmd_card, text_written),
+    "report": (cmd_report, text_written),
 }
 
 
@@ -535,6 +581,25 @@ def build_parser() -> argparse.ArgumentParser:
     errors.add_argument("--step", type=_step, default=15.0, help="step in degrees (default 15)")
     errors.add_argument("--monte-carlo", type=_trials, metavar="N", help="also simulate N trials")
     errors.add_argument("--seed", type=int, default=None, help="seed for the simulation")
+    card = add("card", "the deviation card as a PDF to print and post by the compass")
+    report = add("report", "the survey report as a PDF (a survey exported by compass-gui)")
+    for printing in (card, report):
+        printing.add_argument(
+            "-o", "--output", required=True, metavar="PDF", help="the PDF file to write"
+        )
+        printing.add_argument(
+            "--paper", choices=("A4", "Letter"), default="A4", help="paper size (default A4)"
+        )
+        printing.add_argument(
+            "--step",
+            type=int,
+            choices=(10, 15),
+            default=10,
+            help="table step in degrees (default 10)",
+        )
+    report.add_argument(
+        "--card", metavar="CARD", help="the card issued, as exported (its last page)"
+    )
     simulate = add("simulate", "observations of a random ship, to practise on", file=False)
     simulate.add_argument("--seed", type=int, default=None, help="seed of the ship and the noise")
     simulate.add_argument("--headings", type=int, default=8, help="number of headings (default 8)")

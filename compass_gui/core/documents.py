@@ -338,7 +338,13 @@ def _vessel_compass_json(vessel: Vessel, compass: Compass) -> dict[str, Any]:
 
 
 def card_to_document(
-    card: Card, vessel: Vessel, compass: Compass, observations: Sequence[Observation] = ()
+    card: Card,
+    vessel: Vessel,
+    compass: Compass,
+    observations: Sequence[Observation] = (),
+    *,
+    number: int | None = None,
+    previous: tuple[int, str] | None = None,
 ) -> dict[str, Any]:
     """A card as JSON: what ``compass-cli table`` and ``card`` read, and what import takes back.
 
@@ -364,6 +370,10 @@ def card_to_document(
     }
     if card.update is not None:
         document["update"] = card.update.as_dict()
+    if number is not None:
+        document["number"] = number
+    if previous is not None:
+        document["previous"] = {"number": previous[0], "date": previous[1]}
     if observations:
         document["observations"] = [_observation_json(o) for o in observations]
     return document
@@ -386,6 +396,8 @@ class CardDocument:
     compass: Compass
     card: Card
     observations: tuple[Observation, ...]
+    number: int | None = None  # the card's number among its compass's cards
+    previous: tuple[int, str] | None = None  # (number, date) of the card before it
 
 
 def card_from_document(doc: Field) -> CardDocument:
@@ -427,7 +439,12 @@ def card_from_document(doc: Field) -> CardDocument:
     observations: tuple[Observation, ...] = ()
     if doc.has("observations"):
         observations = tuple(read_observations(doc["observations"], deviation=False, force=False))
-    return CardDocument(vessel, compass, card, observations)
+    number = int(doc["number"].positive("3")) if doc.has("number") else None
+    previous = None
+    if doc.has("previous"):
+        before = doc["previous"]
+        previous = (int(before["number"].positive("2")), _date(before["date"]).isoformat())
+    return CardDocument(vessel, compass, card, observations, number, previous)
 
 
 def survey_to_document(
@@ -439,8 +456,10 @@ def survey_to_document(
     and ``shore_force`` make it a document ``compass-cli fit``/``lambda`` read.
     """
     main_phase = {"full": "residual", "lambda": "ship", "update": "update"}[survey.kind]
-    main = [o for o in log if o.phase == main_phase and o.compass_deg is not None]
-    shore = [f for o in log if o.phase == "shore" for f in o.forces]
+    main = [
+        o for o in log if o.phase == main_phase and o.compass_deg is not None and not o.withdrawn
+    ]
+    shore = [f for o in log if o.phase == "shore" and not o.withdrawn for f in o.forces]
     document: dict[str, Any] = {
         "format": SURVEY_FORMAT,
         "version": DOCUMENT_VERSION,
@@ -465,6 +484,7 @@ def survey_to_document(
                 "inputs": o.inputs,
                 "forces": list(o.forces),
                 "note": o.note,
+                **({"withdrawn": True} if o.withdrawn else {}),
             }
             for o in log
         ],
@@ -528,6 +548,7 @@ def survey_from_document(doc: Field) -> SurveyDocument:
                     inputs=inputs.value if inputs is not None else {},
                     forces=tuple(forces),
                     note=_text(item, "note", 4000),
+                    withdrawn=item.has("withdrawn") and item["withdrawn"].value is True,
                 )
             )
     else:

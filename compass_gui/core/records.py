@@ -280,6 +280,7 @@ class LogObservation:
     inputs: dict[str, Any] = field(default_factory=dict)
     forces: tuple[float, ...] = ()
     note: str = ""
+    withdrawn: bool = False  # taken out of the computation; kept in the log
     id: int | None = None
 
     @property

@@ -384,6 +384,13 @@ class CompassLog:
             if o.phase == phase and o.compass_deg is not None
         ]
 
+    def card_number(self, card: Card) -> tuple[int, tuple[int, str] | None]:
+        """The card's number among its compass's cards, and (number, date) of the card before it."""
+        cards = self.cards(card.compass_id)  # type: ignore[arg-type]
+        index = next(i for i, c in enumerate(cards) if c.id == card.id)
+        previous = (index, cards[index - 1].issued.isoformat()) if index > 0 else None
+        return index + 1, previous
+
     # --- surveys and observations ---------------------------------------------------
 
     @staticmethod
@@ -484,6 +491,7 @@ class CompassLog:
             inputs=json.loads(row["inputs"]),
             forces=tuple(json.loads(row["forces"])),
             note=row["note"],
+            withdrawn=bool(row["withdrawn"]),
             id=row["id"],
         )
 
@@ -500,8 +508,8 @@ class CompassLog:
         """Record an observation; it is on disk when this returns."""
         self.survey(self._id(observation.survey_id, "survey"))
         cursor = self._db.execute(
-            """INSERT INTO observation (survey_id, phase, entered, compass_deg, deviation_deg, source, inputs, forces, note)
-               VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)""",
+            """INSERT INTO observation (survey_id, phase, entered, compass_deg, deviation_deg, source, inputs, forces, note, withdrawn)
+               VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)""",
             (
                 observation.survey_id,
                 observation.phase,
@@ -512,6 +520,7 @@ class CompassLog:
                 json.dumps(observation.inputs),
                 json.dumps(list(observation.forces)),
                 observation.note,
+                int(observation.withdrawn),
             ),
         )
         return replace(observation, id=cursor.lastrowid)
@@ -530,7 +539,10 @@ class CompassLog:
         card = self.card(card_id)
         compass = self.compass(card.compass_id)  # type: ignore[arg-type]
         vessel = self.vessel(compass.vessel_id)  # type: ignore[arg-type]
-        return card_to_document(card, vessel, compass, self.card_observations(card))
+        number, previous = self.card_number(card)
+        return card_to_document(
+            card, vessel, compass, self.card_observations(card), number=number, previous=previous
+        )
 
     def export_survey(self, survey_id: int) -> dict[str, Any]:
         survey = self.survey(survey_id)

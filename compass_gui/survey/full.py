@@ -22,6 +22,7 @@ import numpy as np
 from compass_gui.core.coefficients import COEFFICIENT_NAMES
 from compass_gui.core.errors import CompassError, InputError
 from compass_gui.core.model import DeviationModel
+from compass_gui.core.procedures import AIRY_SEQUENCE, CHECKLIST, AiryStep
 from compass_gui.core.records import Card, Correctors, MagnetSet
 from compass_gui.core.swing import Observation, SwingFit, fit_swing
 from compass_gui.store.log import CompassLog
@@ -39,38 +40,6 @@ __all__ = [
 ]
 
 RESIDUAL_HEADINGS_NEEDED = 8
-
-CHECKLIST = (
-    ("binnacle", "binnacle secure and the lubber line on the fore-and-aft line"),
-    ("flinders", "Flinders bar set (length recorded)"),
-    ("spheres", "spheres set and free of permanent magnetism"),
-    ("heeling", "heeling magnet set"),
-    ("keel", "ship upright, on an even keel"),
-    ("iron", "no moving iron near the compass (cranes, derricks, boats, cargo)"),
-)
-
-
-@dataclass(frozen=True)
-class AiryStep:
-    magnetic_deg: float
-    coefficient: str  # the corrector's coefficient: "B", "C" or "D"
-    fraction: float  # 1: remove all of the deviation; 0.5: remove half
-
-    @property
-    def name(self) -> str:
-        return {0: "N", 45: "NE", 90: "E", 135: "SE", 180: "S", 225: "SW", 270: "W", 315: "NW"}[
-            int(self.magnetic_deg)
-        ]
-
-
-AIRY_SEQUENCE = (
-    AiryStep(0.0, "C", 1.0),
-    AiryStep(90.0, "B", 1.0),
-    AiryStep(180.0, "C", 0.5),
-    AiryStep(270.0, "B", 0.5),
-    AiryStep(45.0, "D", 1.0),
-    AiryStep(135.0, "D", 0.5),
-)
 
 _BASIS = {
     "A": lambda z: 1.0,

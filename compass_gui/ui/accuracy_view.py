@@ -10,7 +10,7 @@ from collections.abc import Callable
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import Qt
+from PySide6.QtCore import Qt, Signal
 from PySide6.QtWidgets import (
     QDoubleSpinBox,
     QFormLayout,
@@ -42,6 +42,9 @@ MC_HEADINGS = np.arange(0.0, 360.0, 15.0)
 
 
 class AccuracyView(QWidget):
+    print_requested = Signal()
+    pdf_requested = Signal()
+
     def __init__(
         self, palettes: PaletteManager, tasks: TaskRunner, parent: QWidget | None = None
     ) -> None:
@@ -79,6 +82,14 @@ class AccuracyView(QWidget):
         form.addRow(self.tr("λ known to m_λ/λ:"), self.m_lambda)
         form.addRow(self.tr("Trials per heading:"), self.trials)
         form.addRow(self.run_button)
+        self.print_button = QPushButton(self.tr("&Print the plot…"))
+        self.pdf_button = QPushButton(self.tr("Save the plot as P&DF…"))
+        self.print_button.clicked.connect(self.print_requested)
+        self.pdf_button.clicked.connect(self.pdf_requested)
+        buttons = QHBoxLayout()
+        buttons.addWidget(self.print_button)
+        buttons.addWidget(self.pdf_button)
+        form.addRow(buttons)
         self.result = QLabel()
         self.result.setWordWrap(True)
         side = QVBoxLayout()

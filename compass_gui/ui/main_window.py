@@ -28,7 +28,7 @@ from compass_gui import __version__
 from compass_gui.core.errors import CompassError
 from compass_gui.core.records import Card
 from compass_gui.store import HasRecordsError, RecordNotFoundError, StoreError
-from compass_gui.store.settings import ALL_SETTINGS, PALETTE, TABLE_STEP
+from compass_gui.store.settings import ALL_SETTINGS, PALETTE, PAPER, TABLE_STEP
 from compass_gui.survey.workspace import CardContext, Workspace
 from compass_gui.ui.accuracy_view import AccuracyView
 from compass_gui.ui.card_view import CardView
@@ -37,6 +37,7 @@ from compass_gui.ui.dialogs import CompassDialog, SettingsDialog, VesselDialog, 
 from compass_gui.ui.history_view import HistoryView
 from compass_gui.ui.navigator import Navigator, NavigatorItem
 from compass_gui.ui.palettes import PaletteManager
+from compass_gui.ui.printing import Printing
 from compass_gui.ui.tasks import TaskRunner
 from compass_gui.ui.wizards import open_wizard
 from compass_gui.ui.wizards.common import FlowWizard
@@ -97,6 +98,13 @@ class MainWindow(QMainWindow):
             QLabel(self.tr("Compass log: {folder}").format(folder=workspace.log.folder))
         )
         self.tasks.busy_changed.connect(self._busy_changed)
+        self.printing = Printing(self.tasks, lambda: workspace.log.setting(PAPER), self)
+        self.printing.done.connect(lambda message: self.statusBar().showMessage(message, 10000))
+        self.printing.failed.connect(
+            lambda message: QMessageBox.warning(self, self.tr("Not printed"), message)
+        )
+        self.accuracy_view.print_requested.connect(self.print_errors)
+        self.accuracy_view.pdf_requested.connect(self.save_errors_pdf)
         self.tasks.progress.connect(lambda fraction: self.busy.setValue(int(100 * fraction)))
 
         palettes.apply(workspace.log.setting(PALETTE))
@@ -128,6 +136,25 @@ class MainWindow(QMainWindow):
         )
         file_menu.addActions(
             [self.import_action, self.export_card_action, self.export_survey_action]
+        )
+        file_menu.addSeparator()
+        self.print_card_action = self._action(
+            self.tr("&Print card…"), self.print_card, QKeySequence.StandardKey.Print
+        )
+        self.card_pdf_action = self._action(
+            self.tr("Save card as P&DF…"), self.save_card_pdf, "Ctrl+Shift+P"
+        )
+        self.print_report_action = self._action(self.tr("Print survey &report…"), self.print_report)
+        self.report_pdf_action = self._action(
+            self.tr("Save survey report as PD&F…"), self.save_report_pdf
+        )
+        file_menu.addActions(
+            [
+                self.print_card_action,
+                self.card_pdf_action,
+                self.print_report_action,
+                self.report_pdf_action,
+            ]
         )
         file_menu.addSeparator()
         file_menu.addAction(
@@ -263,7 +290,12 @@ class MainWindow(QMainWindow):
         self.accuracy_view.set_context(context)
         has_card = context is not None
         self.export_card_action.setEnabled(has_card)
-        self.export_survey_action.setEnabled(has_card and context.card.survey_id is not None)  # type: ignore[union-attr]
+        has_survey = has_card and context.card.survey_id is not None  # type: ignore[union-attr]
+        self.export_survey_action.setEnabled(has_survey)
+        for action in (self.print_card_action, self.card_pdf_action):
+            action.setEnabled(has_card)
+        for action in (self.print_report_action, self.report_pdf_action):
+            action.setEnabled(has_survey)
         self.add_compass_action.setEnabled(item is not None)
         self.edit_action.setEnabled(item is not None and item.kind in ("vessel", "compass"))
         for action in (self.full_action, self.lambda_action, self.update_action):
@@ -456,6 +488,80 @@ class MainWindow(QMainWindow):
         self.statusBar().showMessage(
             self.tr("New card issued on {date}.").format(date=card.issued.isoformat()), 10000
         )
+
+    # --- printing --------------------------------------------------------------------------------
+
+    def _card_pages(self):  # type: ignore[no-untyped-def]
+        assert self.context is not None and self.context.card.id is not None
+        return self.printing.card_pages(
+            self.workspace.log.export_card(self.context.card.id),
+            self.workspace.options().table_step_deg,
+        )
+
+    def _report_pages(self):  # type: ignore[no-untyped-def]
+        assert self.context is not None and self.context.card.survey_id is not None
+        log = self.workspace.log
+        return self.printing.report_pages(
+            log.export_survey(self.context.card.survey_id),
+            log.export_card(self.context.card.id),
+            self.workspace.options().table_step_deg,  # type: ignore[arg-type]
+        )
+
+    def _pdf_path(self, title: str, suggested: str) -> str:
+        path, _ = QFileDialog.getSaveFileName(
+            self, title, str(Path.home() / suggested), self.tr("PDF (*.pdf)")
+        )
+        return path
+
+    def print_card(self) -> None:
+        if self.context is not None:
+            self.printing.preview(self._card_pages())
+
+    def save_card_pdf(self, path: str | None = None) -> None:
+        if self.context is None or self.context.card.id is None:
+            return
+        path = path or self._pdf_path(
+            self.tr("Save the card as PDF"),
+            self.workspace.suggested_card_filename(self.context.card.id).replace(".json", ".pdf"),
+        )
+        if path:
+            self.printing.save_pdf(self._card_pages(), path)
+
+    def print_report(self) -> None:
+        if self.context is not None and self.context.card.survey_id is not None:
+            self.printing.preview(self._report_pages())
+
+    def save_report_pdf(self, path: str | None = None) -> None:
+        if self.context is None or self.context.card.survey_id is None:
+            return
+        suggested = (
+            self.workspace.suggested_card_filename(self.context.card.id)
+            .replace("card-", "report-")
+            .replace(".json", ".pdf")
+        )  # type: ignore[arg-type]
+        path = path or self._pdf_path(self.tr("Save the survey report as PDF"), suggested)
+        if path:
+            self.printing.save_pdf(self._report_pages(), path)
+
+    def _error_pages(self):  # type: ignore[no-untyped-def]
+        view = self.accuracy_view
+        title = self.tr("Accuracy of a single-heading update")
+        if self.context is not None:
+            title += f" — {self.context.vessel.name}, {self.context.compass.label}"
+        return self.printing.error_pages(
+            view.errors(),
+            self.context.card.coefficients if self.context else None,
+            view.simulated,
+            title,
+        )
+
+    def print_errors(self) -> None:
+        self.printing.preview(self._error_pages())
+
+    def save_errors_pdf(self, path: str | None = None) -> None:
+        path = path or self._pdf_path(self.tr("Save the error plot as PDF"), "update-accuracy.pdf")
+        if path:
+            self.printing.save_pdf(self._error_pages(), path)
 
     # --- settings and the rest ----------------------------------------------------------------
 

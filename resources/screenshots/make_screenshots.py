@@ -31,6 +31,61 @@ def settle(milliseconds: int = 150) -> None:
     loop.exec()
 
 
+def printed_pages(window, folder: Path) -> list[Path]:  # type: ignore[no-untyped-def]
+    """The card, the first page of the survey report and the error plot, as PDF pages turned into PNG."""
+    import shutil
+    import subprocess
+
+    import numpy as np
+
+    from compass_gui.core import InstrumentErrors, monte_carlo_update_errors
+    from compass_gui.core.documents import Field, card_from_document, survey_from_document
+    from compass_gui.report.card import card_print, render_card
+    from compass_gui.report.figures import error_figure
+    from compass_gui.report.page import write_pdf
+    from compass_gui.report.survey import render_report
+
+    if shutil.which("pdftoppm") is None:
+        print("pdftoppm not found (apt-get install poppler-utils): printed pages skipped")
+        return []
+    log = window.workspace.log
+    compass = [c for v in log.vessels() if v.demo for c in log.compasses(v.id)][0]
+    first, update = log.cards(compass.id)[:2]
+    card_doc = card_from_document(Field(log.export_card(first.id)))
+    pdfs = {
+        "printed-card": [render_card(card_print(card_doc))],
+        "printed-update-card": [
+            render_card(card_print(card_from_document(Field(log.export_card(update.id)))))
+        ],
+        "printed-report": render_report(
+            survey_from_document(Field(log.export_survey(first.survey_id))), card_doc
+        )[:1],
+        "printed-error-plot": [
+            error_figure(
+                InstrumentErrors(),
+                first.coefficients,
+                monte_carlo_update_errors(
+                    np.arange(0.0, 360.0, 15.0),
+                    InstrumentErrors(),
+                    200_000,
+                    coefficients=first.coefficients,
+                    rng=np.random.default_rng(1),
+                ),
+                title="Accuracy of a single-heading update — Demonstration vessel",
+            )
+        ],
+    }
+    shots = []
+    for name, pages in pdfs.items():
+        pdf = folder / f"{name}.pdf"
+        write_pdf(pages, pdf)
+        subprocess.run(
+            ["pdftoppm", "-r", "100", "-png", "-singlefile", str(pdf), str(HERE / name)], check=True
+        )
+        shots.append(HERE / f"{name}.png")
+    return shots
+
+
 def wizard_screenshots(window) -> list[Path]:  # type: ignore[no-untyped-def]
     """Key pages of the three wizards, filled with readings of a simulated ship."""
     import math
@@ -251,6 +306,7 @@ def main() -> int:
         loop.exec()
         shoot("accuracy-day")
         window.tabs.setCurrentWidget(window.card_view)
+        shots += printed_pages(window, Path(folder))
         shots += wizard_screenshots(window)
         window.close()
         window.workspace.log.close()

@@ -1,0 +1,335 @@
+"""The adjuster's survey report: every observation as entered, the fits, the corrector steps, the card.
+
+On as many pages as it needs. The numbers are computed again by the core
+from the observations, so the report shows what the log holds, not what a
+window happened to display.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from matplotlib.figure import Figure
+
+from compass_gui.core.angles import format_deviation, format_heading
+from compass_gui.core.coefficients import COEFFICIENT_NAMES, ShieldingConstants
+from compass_gui.core.documents import CardDocument, SurveyDocument
+from compass_gui.core.errors import CompassError
+from compass_gui.core.procedures import AIRY_SEQUENCE, CHECKLIST
+from compass_gui.core.records import LogObservation
+from compass_gui.core.shielding import LAMBDA_REQUIRED_REL, fit_lambda
+from compass_gui.core.swing import Observation, fit_swing
+from compass_gui.report.card import card_print, render_card
+from compass_gui.report.figures import residual_axes
+from compass_gui.report.page import print_style
+from compass_gui.report.writer import ReportWriter
+
+__all__ = ["render_report"]
+
+_KIND = {
+    "full": "full compensation",
+    "lambda": "λ from the deflector",
+    "update": "single-heading update of B and C",
+}
+_PHASE = {
+    "airy": "Airy",
+    "residual": "swing",
+    "shore": "shore",
+    "ship": "aboard",
+    "update": "update",
+    "check": "check",
+}
+
+
+def _observation_row(o: LogObservation) -> list[str]:
+    formula = (
+        str(o.inputs.get("reduction", {}).get("formula", ""))
+        if isinstance(o.inputs.get("reduction"), dict)
+        else ""
+    )
+    note = o.note
+    if o.withdrawn:
+        note = ("WITHDRAWN " + note).strip()
+    return [
+        o.entered.strftime("%m-%d %H:%M"),
+        _PHASE.get(o.phase, o.phase),
+        format_heading(o.compass_deg, 1) if o.compass_deg is not None else "",
+        format_deviation(o.deviation_deg, 2) if o.deviation_deg is not None else "",
+        o.source if o.deviation_deg is not None else "",
+        formula.replace("δ = ", ""),
+        " ".join(f"{v:g}" for v in o.forces),
+        note,
+    ]
+
+
+def render_report(
+    survey: SurveyDocument,
+    card: CardDocument | None = None,
+    *,
+    card_number: int | None = None,
+    previous: tuple[int, str] | None = None,
+    paper: str = "A4",
+    step_deg: int = 10,
+) -> list[Figure]:
+    """The report's pages; the resulting card (if any) is the last page."""
+    s = survey.survey
+    with print_style():
+        writer = ReportWriter(
+            paper,
+            header=f"{survey.vessel.name} — {survey.compass.label} — survey of {s.started.date().isoformat()}",
+        )
+        writer.heading(f"Compass survey report: {_KIND[s.kind]}", 15)
+        vessel = survey.vessel
+        writer.paragraph(
+            f"Vessel {vessel.name}"
+            + (f", IMO {vessel.imo}" if vessel.imo else "")
+            + (f", call sign {vessel.call_sign}" if vessel.call_sign else "")
+            + f". {survey.compass.label}"
+            + (
+                f" ({survey.compass.maker} {survey.compass.model})".replace(" )", ")")
+                if survey.compass.maker or survey.compass.model
+                else ""
+            )
+            + "."
+        )
+        finished = (
+            f", finished {s.finished.isoformat(sep=' ', timespec='minutes')}" if s.finished else ""
+        )
+        writer.paragraph(
+            f"Started {s.started.isoformat(sep=' ', timespec='minutes')}{finished}; status {s.status}. Place: {s.place or '—'}. Observer: {s.observer or '—'}."
+        )
+
+        log = list(survey.log)
+        if s.kind == "full":
+            _preparation(writer, s.state)
+            _airy(writer, s.state, log)
+        writer.heading("Observations as entered")
+        writer.paragraph(
+            "Every observation in the order it was entered, with the source of the deviation and its reduction; withdrawn ones are kept and marked.",
+            size=8,
+        )
+        writer.table(
+            ["Time", "Phase", "Compass", "Deviation", "From", "Reduction", "Deflector", "Note"],
+            [_observation_row(o) for o in log],
+            [16, 12, 15, 15, 13, 50, 22, 37],
+            size=6.8,
+            align=["left", "left", "right", "right", "left", "left", "left", "left"],
+        )
+        if s.kind == "full":
+            _swing_fit(writer, log)
+        elif s.kind == "lambda":
+            _lambda(writer, log, card)
+        else:
+            _update(writer, card)
+        extra = []
+        if card is not None:
+            writer.heading("The card issued")
+            writer.paragraph(
+                f"Card {card_number or ''} of {card.card.issued.isoformat()}: on the next page.".replace(
+                    "Card  ", "Card "
+                )
+            )
+            extra.append(
+                render_card(
+                    card_print(card, step_deg=step_deg, number=card_number, previous=previous),
+                    paper,
+                )
+            )
+        return writer.finish(extra)
+
+
+def _preparation(writer: ReportWriter, state: dict[str, object]) -> None:
+    ticked = state.get("checklist") or {}
+    if not isinstance(ticked, dict) or not ticked:
+        return
+    writer.heading("Preparation")
+    for key, text in CHECKLIST:
+        writer.paragraph(("☑ " if ticked.get(key) else "☐ ") + text, size=8.5)
+
+
+def _airy(writer: ReportWriter, state: dict[str, object], log: Sequence[LogObservation]) -> None:
+    steps = state.get("airy") or []
+    if not isinstance(steps, list) or not steps:
+        if state.get("airy_skipped"):
+            writer.heading("Airy's sequence")
+            writer.paragraph("Skipped: the correctors were left as they were.")
+        return
+    writer.heading("Airy's sequence")
+    rows = []
+    for record in steps:
+        step = AIRY_SEQUENCE[int(record["step"])]
+        heading, coefficient, part = (
+            f"{step.magnetic_deg:03.0f}° {step.name}",
+            step.coefficient,
+            "all" if step.fraction == 1.0 else "half",
+        )
+        positions = record.get("positions") or {}
+        position = ""
+        for value in positions.values():
+            if isinstance(value, dict):
+                position = ", ".join(
+                    str(v)
+                    for v in (
+                        value.get("count"),
+                        value.get("size"),
+                        value.get("position"),
+                        f"red end {value.get('red_end')}" if value.get("red_end") else "",
+                    )
+                    if v
+                )
+            else:
+                position = str(value)
+        moved = (
+            "not moved"
+            if record.get("adjusted") is False
+            else ("set" if record.get("confirmed") else "under way")
+        )
+        rows.append(
+            [
+                heading,
+                format_heading(float(record["compass"]), 1),
+                format_deviation(float(record["deviation"]), 2),
+                coefficient,
+                part,
+                moved,
+                position,
+            ]
+        )
+    writer.table(
+        [
+            "Magnetic",
+            "Compass",
+            "Deviation",
+            "Corrects",
+            "Removes",
+            "Corrector",
+            "Position after the step",
+        ],
+        rows,
+        [20, 20, 20, 16, 16, 20, 68],
+        size=7.5,
+    )
+
+
+def _swing_fit(writer: ReportWriter, log: Sequence[LogObservation]) -> None:
+    observations = [
+        Observation(o.compass_deg, o.deviation_deg, o.force)
+        for o in log
+        if o.phase == "residual"
+        and not o.withdrawn
+        and o.compass_deg is not None
+        and o.deviation_deg is not None
+    ]
+    shore = [f for o in log if o.phase == "shore" and not o.withdrawn for f in o.forces]
+    writer.heading("Fit of the residual swing")
+    if not observations:
+        writer.paragraph("No residual swing was observed.")
+        return
+    try:
+        with_force = bool(shore) and any(o.force for o in observations)
+        fit = fit_swing(observations, sum(shore) / len(shore) if with_force else None)
+    except CompassError as error:
+        writer.paragraph(f"The swing cannot be fitted: {error}.")
+        return
+    exact = fit.coefficients.degrees()
+    harmonics = fit.harmonics.as_dict()
+    classical = fit.classical.as_dict() if fit.classical else None
+    rows = [
+        [
+            n,
+            format_deviation(exact[n], 2),
+            f"± {fit.std_deg[n]:.2f}°" if fit.std_deg else "—",
+            format_deviation(harmonics[n], 2),
+            format_deviation(classical[n], 2) if classical else "—",
+        ]
+        for n in COEFFICIENT_NAMES
+    ]
+    writer.table(
+        ["", "Exact", "Std. error", "Harmonics", "Classical (8 headings)"],
+        rows,
+        [10, 25, 25, 25, 40],
+        size=8.5,
+        align=["left", "right", "right", "right", "right"],
+    )
+    if fit.lam is not None:
+        k = ShieldingConstants.from_coefficients(fit.coefficients).as_dict()
+        std = f" ± {fit.lambda_std:.4f}" if fit.lambda_std is not None else ""
+        writer.paragraph(
+            f"λ = {fit.lam:.4f}{std} from the deflector (shore {sum(shore) / len(shore):.2f}); M {k['M']:+.2f}°, N {k['N']:.4f}, U {k['U']:+.2f}°, V {k['V']:.4f}."
+        )
+    if fit.sigma_deg is not None:
+        writer.paragraph(f"σ of one deviation {fit.sigma_deg:.2f}° ({fit.dof} degrees of freedom).")
+    for warning in fit.warnings:
+        writer.paragraph(f"⚠ {warning}", size=8.5)
+    writer.table(
+        ["Compass", "Observed", "Fitted", "Residual", "Standardised", ""],
+        [
+            [
+                format_heading(r.compass_deg, 1),
+                format_deviation(r.observed_deg, 2),
+                format_deviation(r.fitted_deg, 2),
+                format_deviation(r.residual_deg, 2),
+                f"{r.standardised:+.1f}",
+                "SUSPECT" if r.suspect else "",
+            ]
+            for r in fit.residuals
+        ],
+        [22, 22, 22, 22, 24, 20],
+        size=7.5,
+        align=["right", "right", "right", "right", "right", "left"],
+    )
+    writer.figure(55, lambda axes: residual_axes(axes, fit))
+
+
+def _lambda(writer: ReportWriter, log: Sequence[LogObservation], card: CardDocument | None) -> None:
+    writer.heading("λ")
+    observations = [
+        Observation(o.compass_deg, o.deviation_deg, o.force)
+        for o in log
+        if o.phase == "ship"
+        and not o.withdrawn
+        and o.compass_deg is not None
+        and o.force is not None
+    ]
+    shore = [f for o in log if o.phase == "shore" and not o.withdrawn for f in o.forces]
+    if not observations or not shore:
+        writer.paragraph("Not enough readings for λ.")
+        return
+    try:
+        fit = fit_lambda(observations, shore, card.card.coefficients if card else None)
+    except CompassError as error:
+        writer.paragraph(f"λ cannot be computed: {error}.")
+        return
+    std = (
+        f" ± {fit.lambda_std:.4f} ({100 * fit.relative_std:.2f} %)"
+        if fit.lambda_std is not None and fit.relative_std is not None
+        else ""
+    )
+    writer.paragraph(
+        f"λ exact (eq. 4) = {fit.lam:.4f}{std}; by the seed's mean ΣH_k/(nH) = {fit.lambda_mean:.4f} ({100 * fit.mean_error_rel:+.2f} %)."
+    )
+    writer.paragraph(
+        ("Known well enough" if fit.adequate else "NOT known well enough")
+        + f" for single-heading updates (needs {100 * LAMBDA_REQUIRED_REL:.1f} %)."
+    )
+    for warning in fit.warnings:
+        writer.paragraph(f"⚠ {warning}", size=8.5)
+
+
+def _update(writer: ReportWriter, card: CardDocument | None) -> None:
+    writer.heading("B and C on one heading")
+    update = card.card.update if card else None
+    if update is None:
+        writer.paragraph("The update was not finished.")
+        return
+    writer.table(
+        ["", "Found now", "Δ = card − now"],
+        [
+            ["B", format_deviation(update.found_B_deg, 2), format_deviation(update.delta_B_deg, 2)],
+            ["C", format_deviation(update.found_C_deg, 2), format_deviation(update.delta_C_deg, 2)],
+        ],
+        [12, 30, 35],
+        size=9,
+        align=["left", "right", "right"],
+    )
+    writer.paragraph(card.card.notes if card else "")

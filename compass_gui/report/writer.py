@@ -1,0 +1,158 @@
+"""Text that flows over as many pages as it needs: headings, paragraphs, tables, figures.
+
+A small layout engine on :class:`Page`: each block is placed below the last;
+a block that does not fit starts a new page, and a long table carries on
+over pages with its header repeated. Pages are numbered at the end.
+"""
+
+from __future__ import annotations
+
+import textwrap
+from collections.abc import Callable, Sequence
+
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
+
+from compass_gui.report.page import Page
+
+__all__ = ["ReportWriter"]
+
+_CHAR_MM = 0.52 * 0.3528  # mean width of a DejaVu Sans character per point of size, in mm
+
+
+class ReportWriter:
+    """Lays out a report on pages of ``paper`` (create it inside :func:`print_style`)."""
+
+    def __init__(self, paper: str = "A4", *, header: str = "", margin: float = 15.0) -> None:
+        self.paper = paper
+        self.header = header
+        self.margin = margin
+        self.pages: list[Page] = []
+        self.y = 0.0
+        self.new_page()
+
+    @property
+    def page(self) -> Page:
+        return self.pages[-1]
+
+    @property
+    def width(self) -> float:
+        return self.page.width - 2 * self.margin
+
+    @property
+    def bottom(self) -> float:
+        return self.page.height - self.margin - 6.0
+
+    def new_page(self) -> None:
+        self.pages.append(Page(self.paper))
+        self.y = self.margin
+        if self.header:
+            self.page.text(self.margin, self.y, self.header, size=7, color="0.35")
+            self.page.line(
+                self.margin, self.y + 1.5, self.page.width - self.margin, self.y + 1.5, 0.4
+            )
+            self.y += 7.0
+
+    def _room(self, height: float) -> None:
+        if self.y + height > self.bottom:
+            self.new_page()
+
+    def space(self, height: float = 3.0) -> None:
+        self.y += height
+
+    def heading(self, text: str, size: float = 12.0) -> None:
+        self._room(size * 0.35 + 12.0)  # never a heading alone at the foot of a page
+        self.y += size * 0.3528 + 2.0
+        self.page.text(self.margin, self.y, text, size=size, weight="bold")
+        self.y += 3.0
+
+    def paragraph(self, text: str, size: float = 9.0, **style: object) -> None:
+        chars = max(20, int(self.width / (_CHAR_MM * size)))
+        lines = textwrap.wrap(text, chars) or [""]
+        step = size * 0.3528 * 1.35
+        for line in lines:
+            self._room(step)
+            self.y += step
+            self.page.text(self.margin, self.y, line, size=size, **style)  # type: ignore[arg-type]
+        self.y += 1.0
+
+    def table(
+        self,
+        columns: Sequence[str],
+        rows: Sequence[Sequence[str]],
+        widths: Sequence[float],
+        *,
+        size: float = 7.5,
+        align: Sequence[str] | None = None,
+        bold_rows: Sequence[int] = (),
+    ) -> None:
+        """A table; ``widths`` in mm (scaled to the text width if they add up to more)."""
+        scale = min(1.0, self.width / sum(widths))
+        widths = [w * scale for w in widths]
+        align = align or ["left"] * len(columns)
+        step = size * 0.3528 * 1.5
+        wrap_at = [max(4, int(w / (_CHAR_MM * size))) for w in widths]
+
+        def header() -> None:
+            self.y += step
+            self._cells(columns, widths, align, size, weight="bold")
+            self.page.line(self.margin, self.y + 1.2, self.margin + sum(widths), self.y + 1.2, 0.6)
+            self.y += 0.6
+
+        self._room(3 * step)
+        header()
+        for index, row in enumerate(rows):
+            wrapped = [
+                textwrap.wrap(str(cell), chars) or [""]
+                for cell, chars in zip(row, wrap_at, strict=True)
+            ]
+            height = max(len(w) for w in wrapped)
+            if self.y + height * step > self.bottom:
+                self.new_page()
+                header()
+            for line in range(height):
+                self.y += step
+                self._cells(
+                    [w[line] if line < len(w) else "" for w in wrapped],
+                    widths,
+                    align,
+                    size,
+                    weight="bold" if index in bold_rows else "normal",
+                )
+        self.page.line(self.margin, self.y + 1.2, self.margin + sum(widths), self.y + 1.2, 0.6)
+        self.y += 3.0
+
+    def _cells(
+        self,
+        cells: Sequence[str],
+        widths: Sequence[float],
+        align: Sequence[str],
+        size: float,
+        weight: str,
+    ) -> None:
+        x = self.margin
+        for text, width, where in zip(cells, widths, align, strict=True):
+            anchor = {"left": x + 0.8, "right": x + width - 0.8, "center": x + width / 2}[where]
+            self.page.text(anchor, self.y, text, size=size, ha=where, weight=weight)
+            x += width
+
+    def figure(self, height: float, draw: Callable[[Axes], None]) -> None:
+        """An axes of ``height`` mm across the text width, drawn by ``draw``."""
+        self._room(height + 8.0)
+        axes = self.page.axes(self.margin + 12.0, self.y + 3.0, self.width - 14.0, height)
+        draw(axes)
+        self.y += height + 14.0
+
+    def finish(self, extra: Sequence[Figure] = ()) -> list[Figure]:
+        """Number the pages ("page i of n"); returns the figures, ``extra`` pages appended."""
+        total = len(self.pages) + len(extra)
+        for number, page in enumerate(self.pages, start=1):
+            page.text(
+                page.width - self.margin,
+                page.height - self.margin + 4.0,
+                f"page {number} of {total}",
+                size=7,
+                ha="right",
+                color="0.35",
+            )
+        return [page.figure for page in self.pages] + list(extra)
