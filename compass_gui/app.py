@@ -17,6 +17,10 @@ import os  # noqa: E402
 import sys  # noqa: E402
 from collections.abc import Sequence  # noqa: E402
 from pathlib import Path  # noqa: E402
+from typing import TYPE_CHECKING  # noqa: E402
+
+if TYPE_CHECKING:
+    from compass_gui.ui.main_window import MainWindow
 
 APP_NAME = "compass-gui"
 ORGANISATION = "compass_gui"
@@ -117,7 +121,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     return code
 
 
-def build_window(folder: Path):  # type: ignore[no-untyped-def]
+def build_window(folder: Path) -> MainWindow:
     """Open the log (seeding the demonstration on a new one) and build the main window."""
     from compass_gui.store import CompassLog
     from compass_gui.store.settings import PALETTE

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import datetime as dt
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -40,6 +40,8 @@ __all__ = [
 ]
 
 RESIDUAL_HEADINGS_NEEDED = 8
+_OFF_STEP_WARNED_DEG = 3.0  # a step observed this far off its magnetic heading is flagged…
+_OFF_STEP_REFUSED_DEG = 15.0  # …and this far off, refused
 
 _BASIS = {
     "A": lambda z: 1.0,
@@ -133,15 +135,17 @@ class FullCompensationFlow(SurveyFlow):
         ):
             magnetic = (check.compass_deg + check.deviation_deg) % 360.0
             miss = abs((magnetic - step.magnetic_deg + 180.0) % 360.0 - 180.0)
-            if miss > 3.0:
-                note = f"the ship should be on magnetic {step.magnetic_deg:03.0f}°, these readings put it on {magnetic:05.1f}°"
-                check = EntryCheck(
-                    check.problem,
-                    check.field,
-                    check.compass_deg,
-                    check.reduction,
-                    check.readings,
-                    f"{check.warning}; {note}" if check.warning else note,
+            where = f"these readings put the ship on magnetic {magnetic:05.1f}°, not {step.magnetic_deg:03.0f}°"
+            if miss > _OFF_STEP_REFUSED_DEG:
+                # far off the step's heading the corrector would be set by the wrong amount
+                return replace(
+                    check,
+                    problem=f"Compass heading: {where}; steady the ship on magnetic {step.magnetic_deg:03.0f}° ({step.name})",
+                    field="Compass heading",
+                )
+            if miss > _OFF_STEP_WARNED_DEG:
+                check = replace(
+                    check, warning=f"{check.warning}; {where}" if check.warning else where
                 )
         return check
 
@@ -345,13 +349,17 @@ class FullCompensationFlow(SurveyFlow):
         largest, _ = fit.model.max_deviation()
         if abs(largest) > self.log.setting(RESIDUAL_TOLERANCE_DEG):
             note += f"; residual deviation up to {largest:+.1f}°, beyond the tolerance"
+        lam = fit.lam
+        if lam is None and self.card is not None and self.card.lam is not None:
+            lam = self.card.lam
+            note += f"; λ {lam:.4f} carried over from the card of {self.card.issued.isoformat()} (no deflector readings)"
         extra = self.field("notes").strip()
         return Card(
             compass_id=self.compass.id,
             issued=self.today,
             kind="full",
             coefficients=fit.coefficients,
-            lam=fit.lam if fit.lam is not None else (self.card.lam if self.card else None),
+            lam=lam,
             correctors=self.correctors(),
             observer=self.field("observer").strip(),
             place=self.field("place").strip(),

@@ -17,7 +17,7 @@ from dataclasses import replace
 
 from compass_gui.core.accuracy import InstrumentErrors
 from compass_gui.core.coefficients import ExactCoefficients
-from compass_gui.core.errors import InputError
+from compass_gui.core.errors import CompassError, InputError
 from compass_gui.core.model import DeviationModel
 from compass_gui.core.records import Card, UpdateRecord
 from compass_gui.core.single import UpdateResult, single_heading_update
@@ -79,7 +79,12 @@ class UpdateFlow(SurveyFlow):
             except InputError as error:
                 return str(error)
             return ""
-        if page == "adjust" and not self.result().within_tolerance:
+        if page in ("result", "adjust", "check", "finish"):
+            try:
+                result = self.result()
+            except CompassError as error:
+                return str(error)
+        if page == "adjust" and not result.within_tolerance:
             return (
                 ""
                 if self.field("adjusted") in ("yes", "no")
@@ -161,10 +166,17 @@ class UpdateFlow(SurveyFlow):
         self.go_to(following)
         return following
 
+    def _needs_adjusting(self) -> bool:
+        """Whether the adjust page is part of the way (True while the result is not known)."""
+        try:
+            return not self.result().within_tolerance
+        except CompassError:
+            return True
+
     def back(self) -> str:
         index = self.PAGES.index(self.page)
         previous = self.PAGES[max(index - 1, 0)]
-        if previous == "adjust" and self.result().within_tolerance:
+        if previous == "adjust" and not self._needs_adjusting():
             previous = "result"
         self.go_to(previous)
         return previous
@@ -172,7 +184,7 @@ class UpdateFlow(SurveyFlow):
     def next_page(self, page: str) -> str:
         index = self.PAGES.index(page)
         following = self.PAGES[min(index + 1, len(self.PAGES) - 1)]
-        if following == "adjust" and self.result().within_tolerance:
+        if following == "adjust" and not self._needs_adjusting():
             following = "check"
         return following
 

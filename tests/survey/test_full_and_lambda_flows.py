@@ -142,9 +142,9 @@ def test_airy_refuses_out_of_order_and_can_be_skipped(log: CompassLog) -> None:
 
 def test_a_heading_far_off_the_step_is_flagged(log: CompassLog) -> None:
     flow = FullCompensationFlow.start(log, _compass(log), now=NOW)
-    flow.set_entry("airy", ObservationEntry("direct", {"compass": "040", "deviation": "2"}))
+    flow.set_entry("airy", ObservationEntry("direct", {"compass": "005", "deviation": "2"}))
     check = flow.check_airy_entry()
-    assert check.ok and "should be on magnetic 000°" in check.warning
+    assert check.ok and "on magnetic 007.0°, not 000°" in check.warning
 
 
 def test_lambda_flow_on_a_simulated_ship(log: CompassLog) -> None:
@@ -212,3 +212,12 @@ def test_lambda_flow_needs_eight_headings(log: CompassLog) -> None:
     assert "7 more heading" in flow.problem("ship")
     flow.set_entry("ship", ObservationEntry("direct", {"compass": "045", "readings": "0"}))
     assert "positive" in flow.problem("ship")
+
+
+def test_an_airy_step_far_off_its_heading_is_refused(log: CompassLog) -> None:
+    flow = FullCompensationFlow.start(log, _compass(log), now=NOW)
+    flow.set_entry("airy", ObservationEntry("direct", {"compass": "080", "deviation": "2"}))
+    check = flow.check_airy_entry()
+    assert not check.ok and "steady the ship on magnetic 000° (N)" in check.problem
+    with pytest.raises(InputError):
+        flow.observe_airy()

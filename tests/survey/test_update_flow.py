@@ -208,3 +208,21 @@ def test_resume_after_a_crash_loses_nothing(tmp_path: Path) -> None:
     assert again.shore_readings().values == (41.2, 41.4)
     assert again.entry("update").texts["true_bearing"] == "70.5"
     log.close()
+
+
+def test_readings_that_fit_no_compass_block_the_result_with_the_reason(log: CompassLog) -> None:
+    flow = UpdateFlow.start(log, _compass_with_card(log), now=NOW)
+    flow.set_field("observer", "Me")
+    flow.leave("start")
+    flow.set_field("shore_readings", "40")
+    flow.leave("shore")
+    # a deflector reading three times the shore reading: no settled compass gives that
+    flow.set_entry(
+        "update",
+        ObservationEntry("direct", {"compass": "090", "deviation": "5", "readings": "120"}),
+    )
+    flow.leave("observation")
+    assert "more than any settled compass" in flow.problem("result")
+    assert flow.next_page("result") == "adjust"
+    with pytest.raises(InputError):
+        flow.leave("result")

@@ -30,6 +30,7 @@ from PySide6.QtWidgets import (
 
 from compass_gui.core.errors import CompassError, InputError
 from compass_gui.core.records import LogObservation
+from compass_gui.store import StoreError
 from compass_gui.survey.entries import (
     FIELD_LABELS,
     SOURCE_FIELDS,
@@ -302,6 +303,9 @@ class FlowPage(QWizardPage):
         except InputError as error:
             self.problem.setText(error.message)
             return False
+        except (CompassError, StoreError) as error:  # a reading that fits no compass, a full disk
+            self.problem.setText(str(error))
+            return False
         return True
 
     def nextId(self) -> int:  # noqa: N802 - Qt's name
@@ -442,7 +446,7 @@ class FlowWizard(QWizard):
     def accept(self) -> None:
         try:
             card = self.flow.finish()
-        except CompassError as error:
+        except (CompassError, StoreError) as error:
             page = self.currentPage()
             if isinstance(page, FlowPage):
                 page.problem.setText(str(error))
