@@ -118,7 +118,17 @@ class SurveyFlow:
 
     def leave(self, page: str | None = None) -> str:
         """Record what the page holds and go to the next page; InputError if it cannot be left."""
-        raise NotImplementedError
+        page = page or self.page
+        problem = self.problem(page)
+        if problem:
+            raise InputError(page, problem)
+        self.commit(page)
+        following = self.next_page(page)
+        self.go_to(following)
+        return following
+
+    def commit(self, page: str) -> None:
+        """Record what was typed on the page and not yet recorded (Next records it)."""
 
     def next_page(self, page: str) -> str:
         """The page after ``page`` (without leaving it)."""

@@ -288,20 +288,13 @@ class FullCompensationFlow(SurveyFlow):
                 return str(error)
         return ""
 
-    def leave(self, page: str | None = None) -> str:
-        page = page or self.page
-        problem = self.problem(page)
-        if problem:
-            raise InputError(page, problem)
+    def commit(self, page: str) -> None:
         if page == "shore" and self.field("shore_entry").strip():
             self.add_shore()
         if page == "swing" and self.entry("swing").text("compass"):
             self.add_swing()
-        following = self.next_page(page)
-        if following == "correctors":
+        if page == "fit":
             self._prefill_correctors()
-        self.go_to(following)
-        return following
 
     def tick(self, key: str, done: bool = True) -> None:
         self.state.setdefault("checklist", {})[key] = done

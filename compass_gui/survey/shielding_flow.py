@@ -114,20 +114,11 @@ class LambdaFlow(SurveyFlow):
                 return str(error)
         return ""
 
-    def leave(self, page: str | None = None) -> str:
-        page = page or self.page
-        problem = self.problem(page)
-        if problem:
-            raise InputError(page, problem)
+    def commit(self, page: str) -> None:
         if page == "shore" and self.field("shore_entry").strip():
             self.add_shore()
         if page == "ship" and self.entry("ship").text("compass"):
             self.add_ship()
-        following = self.next_page(page)
-        self.go_to(following)
-        return following
-
-    # --- result and card -------------------------------------------------------------------------
 
     def result(self) -> LambdaFit:
         assert self.card is not None

@@ -147,24 +147,15 @@ class UpdateFlow(SurveyFlow):
 
     # --- leaving pages -----------------------------------------------------------------------
 
-    def leave(self, page: str | None = None) -> str:
-        """Record what the page holds, then go to the next page; returns the next page."""
-        page = page or self.page
-        problem = self.problem(page)
-        if problem:
-            raise InputError(page, problem)
+    def commit(self, page: str) -> None:
         if page == "shore":
             self._record_once(
                 "shore", "shore_recorded", parse_readings(self.field("shore_readings"))
             )
         elif page == "observation":
-            check = self.check_observation()
-            self._record_entry_once("update", check)
+            self._record_entry_once("update", self.check_observation())
         elif page == "check" and self.check_typed():
             self._record_entry_once("check", self.check_check())
-        following = self.next_page(page)
-        self.go_to(following)
-        return following
 
     def _needs_adjusting(self) -> bool:
         """Whether the adjust page is part of the way (True while the result is not known)."""

@@ -148,19 +148,7 @@ def test_a_heading_far_off_the_step_is_flagged(log: CompassLog) -> None:
 
 
 def test_lambda_flow_on_a_simulated_ship(log: CompassLog) -> None:
-    ship = Ship(
-        a=-0.09,
-        b=0.004,
-        c=0.011,
-        d=0.007,
-        e=-0.15,
-        f=-0.008,
-        P=0.35,
-        Q=-0.25,
-        H=19.0,
-        Z=45.0,
-        deflector_scale=2.2,
-    )
+    ship = Ship.example("compensated")
     compass_id = _compass(log)
     old = log.add_card(
         Card(compass_id, dt.date(2025, 1, 1), "full", ship.coefficients(), 0.95)

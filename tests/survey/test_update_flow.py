@@ -17,19 +17,7 @@ from compass_gui.survey.flow import FlowError
 from compass_gui.survey.update import UpdateFlow
 
 NOW = dt.datetime(2026, 12, 13, 6, 30)
-SHIP = Ship(
-    a=-0.09,
-    b=0.004,
-    c=0.011,
-    d=0.007,
-    e=-0.15,
-    f=-0.008,
-    P=0.35,
-    Q=-0.25,
-    H=19.0,
-    Z=45.0,
-    deflector_scale=2.2,
-)
+SHIP = Ship.example("compensated")
 
 
 @pytest.fixture

@@ -22,19 +22,7 @@ from compass_gui.ui.wizards.common import EntryEditor, FlowWizard
 from tests.ui.helpers import when_modal
 
 DEG = 180.0 / math.pi
-SHIP = Ship(
-    a=-0.09,
-    b=0.004,
-    c=0.011,
-    d=0.007,
-    e=-0.15,
-    f=-0.008,
-    P=0.35,
-    Q=-0.25,
-    H=19.0,
-    Z=45.0,
-    deflector_scale=2.2,
-)
+SHIP = Ship.example("compensated")
 
 
 def _new_compass(window: MainWindow, card: Card | None = None) -> int:
