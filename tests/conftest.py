@@ -11,6 +11,13 @@ from __future__ import annotations
 import os
 
 import pytest
+from hypothesis import settings
+
+# The same examples on every run, so CI cannot fail by chance; explore with
+# `uv run pytest --hypothesis-profile=explore` (ten times the examples, new ones each run).
+settings.register_profile("default", derandomize=True, print_blob=True)
+settings.register_profile("explore", derandomize=False, max_examples=1000, print_blob=True)
+settings.load_profile("default")
 
 if os.environ.get("COMPASS_TEST_DISPLAY") != "1":
     os.environ["QT_QPA_PLATFORM"] = "offscreen"

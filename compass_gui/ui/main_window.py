@@ -7,6 +7,7 @@ the views; files, records and numbers are the workspace's business.
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from PySide6.QtCore import Qt
 from PySide6.QtGui import QAction, QActionGroup, QCloseEvent, QKeySequence
@@ -39,8 +40,9 @@ from compass_gui.ui.navigator import Navigator, NavigatorItem
 from compass_gui.ui.palettes import PaletteManager
 from compass_gui.ui.printing import Printing
 from compass_gui.ui.tasks import TaskRunner
-from compass_gui.ui.wizards import open_wizard
-from compass_gui.ui.wizards.common import FlowWizard
+
+if TYPE_CHECKING:
+    from compass_gui.ui.wizards.common import FlowWizard
 
 __all__ = ["MainWindow"]
 
@@ -475,6 +477,8 @@ class MainWindow(QMainWindow):
         compass_id = self._compass_id
         if compass_id is None:
             return None
+        from compass_gui.ui.wizards import open_wizard  # the wizards load when first wanted
+
         wizard = open_wizard(kind, self.workspace.log, compass_id, self.palettes, self)
         if wizard is not None:
             self.wizard = wizard
