@@ -461,3 +461,59 @@ def test_full_wizard_swing_refuses_bad_entries(window: MainWindow, qtbot: QtBot)
     assert page.list.rowCount() == 0
     assert len(page.flow.log.observations(page.flow.survey.id, include_withdrawn=True)) == 1
     wizard.close()
+
+
+def test_update_wizard_by_keyboard_alone(window: MainWindow, qtbot: QtBot) -> None:
+    """Tab between the fields, Enter for Next: no mouse anywhere."""
+    from PySide6.QtWidgets import QApplication
+
+    card = Card(
+        None, dt.date.today() - dt.timedelta(days=100), "full", SHIP.coefficients(), SHIP.lam
+    )
+    _new_compass(window, card)
+    reading = SHIP.with_correctors(dP=math.radians(1.5) * SHIP.lam * SHIP.H).readings_by_compass(
+        np.array([120.0])
+    )
+    wizard = _start(window, "update")
+    qtbot.waitUntil(lambda: isinstance(QApplication.focusWidget(), QLineEdit))
+
+    def type_here(text: str) -> None:
+        focused = QApplication.focusWidget()
+        assert isinstance(focused, QLineEdit), focused
+        qtbot.keyClicks(focused, text)
+
+    def key(k: Qt.Key) -> None:
+        qtbot.keyClick(QApplication.focusWidget(), k)
+
+    _page(wizard, "start")
+    type_here("Third officer")
+    key(Qt.Key.Key_Return)
+    _page(wizard, "shore")
+    qtbot.waitUntil(lambda: QApplication.focusWidget() is wizard.currentPage().readings)
+    type_here(f"{reading.shore_force:.6f}")
+    key(Qt.Key.Key_Return)
+    page = _page(wizard, "observation")
+    qtbot.waitUntil(
+        lambda: QApplication.focusWidget() is page.editor.edits["compass"]
+    )  # the first field
+    type_here("120")
+    key(Qt.Key.Key_Tab)  # to the source: leave it "typed directly"
+    key(Qt.Key.Key_Tab)
+    type_here(f"{reading.deviation_deg[0]:.6f}")
+    key(Qt.Key.Key_Tab)
+    type_here(f"{reading.force[0]:.6f}")
+    key(Qt.Key.Key_Return)
+    _page(wizard, "result")
+    key(Qt.Key.Key_Return)
+    page = _page(wizard, "adjust")
+    page.moved.setFocus()
+    key(Qt.Key.Key_Space)  # tick the radio button
+    key(Qt.Key.Key_Return)
+    _page(wizard, "check")
+    key(Qt.Key.Key_Return)
+    _page(wizard, "finish")
+    with qtbot.waitSignal(wizard.card_made) as made:
+        key(Qt.Key.Key_Return)
+    assert made.args[0].update.found_B_deg == pytest.approx(
+        SHIP.coefficients().degrees()["B"] + 1.5, abs=0.05
+    )

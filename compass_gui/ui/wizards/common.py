@@ -9,8 +9,8 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 
-from PySide6.QtCore import QEvent, QObject, Qt, Signal
-from PySide6.QtGui import QKeyEvent
+from PySide6.QtCore import QEvent, QObject, Qt, QTimer, Signal
+from PySide6.QtGui import QKeyEvent, QShowEvent
 from PySide6.QtWidgets import (
     QAbstractItemView,
     QComboBox,
@@ -293,6 +293,15 @@ class FlowPage(QWizardPage):
     def initializePage(self) -> None:  # noqa: N802 - Qt's name
         self.flow.go_to(self.page_name)
         self.refresh()
+        QTimer.singleShot(0, self.focus_first)
+
+    def focus_first(self) -> None:
+        """Put the cursor in the page's first empty field, for the keyboard user."""
+        edits = [e for e in self.findChildren(QLineEdit) if e.isVisibleTo(self) and e.isEnabled()]
+        empty = [e for e in edits if not e.text()]
+        target = (empty or edits or [None])[0]
+        if target is not None:
+            target.setFocus(Qt.FocusReason.TabFocusReason)
 
     def isComplete(self) -> bool:  # noqa: N802 - Qt's name
         return not self.flow.problem(self.page_name)
@@ -426,6 +435,10 @@ class FlowWizard(QWizard):
         self.currentIdChanged.connect(
             lambda index: index >= 0 and self.flow.go_to(self.flow.PAGES[index])
         )
+
+    def showEvent(self, event: QShowEvent) -> None:  # noqa: N802 - Qt's name
+        super().showEvent(event)
+        self.activateWindow()  # the keyboard goes to the wizard
 
     def add_pages(self, pages: Sequence[FlowPage]) -> None:
         for index, page in enumerate(pages):

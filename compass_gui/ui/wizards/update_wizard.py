@@ -237,7 +237,9 @@ class _Result(FlowPage):
                 "<b>Beyond tolerance:</b> the card is off by up to {change:.1f}° (tolerance {tol:g}°). Restore B and C with the correctors on the next page."
             )
         if not result.significant:
-            text += self.tr(" The change is within twice its own error M<sub>δ</sub>.")
+            text += self.tr(
+                " The change is within twice its own error M<sub>δ</sub>: it may be measurement error — observe again (on another heading, or with better readings) before moving the correctors."
+            )
         self.decision.setText(text.format(change=result.table_change_deg, tol=result.tolerance_deg))
         observation = flow.observations("update")[-1]
         self.plot.show_curve(
