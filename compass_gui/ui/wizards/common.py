@@ -186,6 +186,7 @@ class EntryEditor(QWidget):
         self.warning = label("", name="warning")
         for widget in (self.formula, self.info, self.message, self.warning):
             self.form.addRow(widget)
+            self.form.setRowVisible(widget, False)  # shown when they have something to say
         self._source_changed()
 
     def _source_changed(self) -> None:
