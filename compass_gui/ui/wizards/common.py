@@ -44,6 +44,7 @@ from compass_gui.ui.palettes import PaletteManager
 __all__ = [
     "EntryEditor",
     "EntryListPage",
+    "FinishPage",
     "FlowPage",
     "FlowWizard",
     "ObservationList",
@@ -324,6 +325,39 @@ class FlowPage(QWizardPage):
         if index == len(pages) - 1:
             return -1
         return pages.index(self.flow.next_page(self.page_name))
+
+
+class FinishPage(FlowPage):
+    """The last page: what the new card will say, and a field for notes; Finish issues it."""
+
+    def __init__(self, flow: SurveyFlow, title: str, subtitle: str) -> None:
+        super().__init__(flow, "finish", title, subtitle)
+        self.summary = label("", name="result")
+        self.notes = QLineEdit(flow.field("notes"))
+        self.notes.setPlaceholderText(self.tr("anything worth keeping (weather, draught, cargo)"))
+        self.notes.textEdited.connect(lambda text: flow.set_field("notes", text))
+        form = QFormLayout()
+        form.addRow(self.tr("&Notes:"), self.notes)
+        self.body.addWidget(self.summary)
+        self.body.addLayout(form)
+        self.finish_layout()
+
+    def summary_text(self) -> str:
+        """What the new card will say (a subclass may add to it)."""
+        card = self.flow.new_card()
+        valid = (
+            self.tr("Valid until <b>{date}</b>.").format(date=card.valid_until.isoformat())
+            if card.valid_until
+            else ""
+        )
+        return "<br>".join(part for part in (valid, card.notes) if part)
+
+    def initializePage(self) -> None:  # noqa: N802 - Qt's name
+        try:
+            self.summary.setText(self.summary_text())
+        except CompassError as error:
+            self.summary.setText(str(error))
+        super().initializePage()
 
 
 def observer_form(page: FlowPage, *, who: str, place_hint: str = "") -> tuple[QLineEdit, QLineEdit]:

@@ -35,6 +35,7 @@ from compass_gui.ui.plots import DeviationPlot
 from compass_gui.ui.wizards.common import (
     EntryEditor,
     EntryListPage,
+    FinishPage,
     FlowPage,
     FlowWizard,
     ObservationList,
@@ -463,35 +464,13 @@ class _Correctors(FlowPage):
         return super().validatePage()
 
 
-class _Finish(FlowPage):
+class _Finish(FinishPage):
     def __init__(self, flow: FullCompensationFlow) -> None:
         super().__init__(
             flow,
-            "finish",
             self.tr("The new card"),
             self.tr("Finish issues the card; the previous one stays in the log."),
         )
-        self.summary = label("", name="result")
-        self.notes = QLineEdit(flow.field("notes"))
-        self.notes.textEdited.connect(lambda text: flow.set_field("notes", text))
-        form = QFormLayout()
-        form.addRow(self.tr("&Notes:"), self.notes)
-        self.body.addWidget(self.summary)
-        self.body.addLayout(form)
-        self.finish_layout()
-
-    def initializePage(self) -> None:  # noqa: N802 - Qt's name
-        try:
-            card = self.flow.new_card()
-        except CompassError as error:
-            self.summary.setText(str(error))
-        else:
-            self.summary.setText(
-                self.tr("Valid until <b>{date}</b>.<br>{notes}").format(
-                    date=card.valid_until.isoformat(), notes=card.notes
-                )
-            )  # type: ignore[union-attr]
-        super().initializePage()
 
 
 class FullWizard(FlowWizard):

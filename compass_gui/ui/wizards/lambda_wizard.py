@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import QCoreApplication
-from PySide6.QtWidgets import QFormLayout, QHBoxLayout, QLineEdit, QPushButton, QWidget
+from PySide6.QtWidgets import QHBoxLayout, QLineEdit, QPushButton, QWidget
 
 from compass_gui.core.angles import format_deviation, format_heading
 from compass_gui.core.errors import CompassError, InputError
@@ -17,6 +17,7 @@ from compass_gui.ui.plots import style_axes
 from compass_gui.ui.wizards.common import (
     EntryEditor,
     EntryListPage,
+    FinishPage,
     FlowPage,
     FlowWizard,
     ObservationList,
@@ -231,28 +232,15 @@ class _Result(FlowPage):
         super().initializePage()
 
 
-class _Finish(FlowPage):
+class _Finish(FinishPage):
     def __init__(self, flow: LambdaFlow) -> None:
         super().__init__(
             flow,
-            "finish",
             self.tr("The card with λ"),
             self.tr(
                 "Finish stores λ on a new version of the compass's current card; the old one stays."
             ),
         )
-        self.summary = label("", name="result")
-        self.notes = QLineEdit(flow.field("notes"))
-        self.notes.textEdited.connect(lambda text: flow.set_field("notes", text))
-        form = QFormLayout()
-        form.addRow(self.tr("&Notes:"), self.notes)
-        self.body.addWidget(self.summary)
-        self.body.addLayout(form)
-        self.finish_layout()
-
-    def initializePage(self) -> None:  # noqa: N802 - Qt's name
-        self.summary.setText(self.flow.new_card().notes)
-        super().initializePage()
 
 
 class LambdaWizard(FlowWizard):

@@ -20,7 +20,7 @@ from compass_gui.survey.correctors import Advice
 from compass_gui.survey.update import ERROR_FIELDS, UpdateFlow
 from compass_gui.ui.palettes import PaletteManager
 from compass_gui.ui.plots import DeviationPlot
-from compass_gui.ui.wizards.common import EntryEditor, FlowPage, FlowWizard, label
+from compass_gui.ui.wizards.common import EntryEditor, FinishPage, FlowPage, FlowWizard, label
 
 __all__ = ["UpdateWizard"]
 
@@ -339,38 +339,21 @@ class _Check(FlowPage):
         super().refresh()
 
 
-class _Finish(FlowPage):
+class _Finish(FinishPage):
     def __init__(self, flow: UpdateFlow) -> None:
         super().__init__(
             flow,
-            "finish",
             self.tr("The updated card"),
             self.tr(
                 "Finish makes a new card marked “updated on one heading”; the old card stays in the log."
             ),
         )
-        self.summary = label("", name="result")
-        self.notes = QLineEdit(flow.field("notes"))
-        self.notes.setPlaceholderText(self.tr("anything worth keeping (weather, draught, cargo)"))
-        self.notes.textEdited.connect(lambda text: flow.set_field("notes", text))
-        form = QFormLayout()
-        form.addRow(self.tr("&Notes:"), self.notes)
-        self.body.addWidget(self.summary)
-        self.body.addLayout(form)
-        self.finish_layout()
 
-    def initializePage(self) -> None:  # noqa: N802 - Qt's name
-        flow: UpdateFlow = self.flow  # type: ignore[assignment]
-        card = flow.new_card()
-        confirmed = flow.check_confirms()
-        lines = [
-            self.tr("Valid until <b>{date}</b>.").format(date=card.valid_until.isoformat()),  # type: ignore[union-attr]
-            card.notes,
-        ]
-        if confirmed is False:
-            lines.append(self.tr("<b>The check does not confirm the card: swing the ship.</b>"))
-        self.summary.setText("<br>".join(lines))
-        super().initializePage()
+    def summary_text(self) -> str:
+        text = super().summary_text()
+        if self.flow.check_confirms() is False:  # type: ignore[attr-defined]
+            text += "<br>" + self.tr("<b>The check does not confirm the card: swing the ship.</b>")
+        return text
 
 
 class UpdateWizard(FlowWizard):
