@@ -379,10 +379,6 @@ def cmd_simulate(doc: Field | None, args: argparse.Namespace) -> Document:
 # --- text output --------------------------------------------------------------
 
 
-def _fmt(value: float | None, digits: int = 2) -> str:
-    return "—" if value is None else f"{value:+.{digits}f}°"
-
-
 def _coefficient_lines(
     title: str, values: dict[str, float] | None, std: dict[str, float] | None = None
 ) -> list[str]:

@@ -82,11 +82,6 @@ class ExactCoefficients:
         a, b, c, d, e = (float(v) for v in values)
         return cls(a, b, c, d, e)
 
-    @classmethod
-    def from_mapping_deg(cls, values: Mapping[str, float]) -> ExactCoefficients:
-        """Build from ``{"A": …, …, "E": …}`` in degrees."""
-        return cls.from_degrees(**{name: float(values[name]) for name in COEFFICIENT_NAMES})
-
     def as_array(self) -> np.ndarray:
         """The five dimensionless values in the order A…E."""
         return np.array([self.A, self.B, self.C, self.D, self.E])

@@ -9,11 +9,13 @@ from __future__ import annotations
 
 import datetime as dt
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
 from compass_gui.core.coefficients import ExactCoefficients
 from compass_gui.core.errors import InputError
+from compass_gui.core.swing import Observation
 
 __all__ = [
     "CARD_KINDS",
@@ -27,6 +29,8 @@ __all__ = [
     "UpdateRecord",
     "Vessel",
     "check_imo",
+    "phase_observations",
+    "shore_values",
 ]
 
 CompassPosition = Literal["standard", "steering", "spare"]
@@ -287,3 +291,27 @@ class LogObservation:
     def force(self) -> float | None:
         """The mean of the deflector readings, or None."""
         return sum(self.forces) / len(self.forces) if self.forces else None
+
+
+def phase_observations(
+    log: Sequence[LogObservation],
+    phase: str,
+    *,
+    need_deviation: bool = False,
+    need_force: bool = False,
+) -> list[Observation]:
+    """A phase's observations for the core: not withdrawn, with a heading (and a deviation or force if needed)."""
+    return [
+        Observation(o.compass_deg, o.deviation_deg, o.force)
+        for o in log
+        if o.phase == phase
+        and not o.withdrawn
+        and o.compass_deg is not None
+        and not (need_deviation and o.deviation_deg is None)
+        and not (need_force and o.force is None)
+    ]
+
+
+def shore_values(log: Sequence[LogObservation]) -> list[float]:
+    """Every shore reading of the deflector in the log (not withdrawn)."""
+    return [value for o in log if o.phase == "shore" and not o.withdrawn for value in o.forces]

@@ -137,10 +137,6 @@ class Ship:
                 high = middle
         return move(0.5 * (low + high))
 
-    def at_place(self, H: float, Z: float) -> Ship:
-        """The same ship where the earth's field is (H, Z)."""
-        return replace(self, H=H, Z=Z)
-
     # --- Poisson's equations ------------------------------------------------
 
     def field_at_compass(self, magnetic_deg: np.ndarray | float) -> tuple[np.ndarray, np.ndarray]:

@@ -89,12 +89,6 @@ class Residual:
     force_ratio: float | None = None
     fitted_force_ratio: float | None = None
 
-    @property
-    def force_residual(self) -> float | None:
-        if self.force_ratio is None or self.fitted_force_ratio is None:
-            return None
-        return self.force_ratio - self.fitted_force_ratio
-
 
 @dataclass(frozen=True)
 class SwingFit:

@@ -16,9 +16,9 @@ from compass_gui.core.coefficients import COEFFICIENT_NAMES, ShieldingConstants
 from compass_gui.core.documents import CardDocument, SurveyDocument
 from compass_gui.core.errors import CompassError
 from compass_gui.core.procedures import AIRY_SEQUENCE, CHECKLIST
-from compass_gui.core.records import LogObservation
+from compass_gui.core.records import LogObservation, phase_observations, shore_values
 from compass_gui.core.shielding import LAMBDA_REQUIRED_REL, fit_lambda
-from compass_gui.core.swing import Observation, fit_swing
+from compass_gui.core.swing import fit_swing
 from compass_gui.report.card import card_print, render_card
 from compass_gui.report.figures import residual_axes
 from compass_gui.report.page import print_style
@@ -212,15 +212,8 @@ def _airy(writer: ReportWriter, state: dict[str, object], log: Sequence[LogObser
 
 
 def _swing_fit(writer: ReportWriter, log: Sequence[LogObservation]) -> None:
-    observations = [
-        Observation(o.compass_deg, o.deviation_deg, o.force)
-        for o in log
-        if o.phase == "residual"
-        and not o.withdrawn
-        and o.compass_deg is not None
-        and o.deviation_deg is not None
-    ]
-    shore = [f for o in log if o.phase == "shore" and not o.withdrawn for f in o.forces]
+    observations = phase_observations(log, "residual", need_deviation=True)
+    shore = shore_values(log)
     writer.heading("Fit of the residual swing")
     if not observations:
         writer.paragraph("No residual swing was observed.")
@@ -283,15 +276,8 @@ def _swing_fit(writer: ReportWriter, log: Sequence[LogObservation]) -> None:
 
 def _lambda(writer: ReportWriter, log: Sequence[LogObservation], card: CardDocument | None) -> None:
     writer.heading("λ")
-    observations = [
-        Observation(o.compass_deg, o.deviation_deg, o.force)
-        for o in log
-        if o.phase == "ship"
-        and not o.withdrawn
-        and o.compass_deg is not None
-        and o.force is not None
-    ]
-    shore = [f for o in log if o.phase == "shore" and not o.withdrawn for f in o.forces]
+    observations = phase_observations(log, "ship", need_force=True)
+    shore = shore_values(log)
     if not observations or not shore:
         writer.paragraph("Not enough readings for λ.")
         return

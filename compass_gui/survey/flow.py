@@ -13,7 +13,15 @@ from collections.abc import Sequence
 from typing import Any, ClassVar
 
 from compass_gui.core.errors import InputError
-from compass_gui.core.records import Card, Compass, LogObservation, Survey, Vessel
+from compass_gui.core.records import (
+    Card,
+    Compass,
+    LogObservation,
+    Survey,
+    Vessel,
+    phase_observations,
+    shore_values,
+)
 from compass_gui.core.swing import Observation
 from compass_gui.store.log import CompassLog
 from compass_gui.store.settings import OBSERVER, VALIDITY_DAYS
@@ -234,17 +242,13 @@ class SurveyFlow:
     def phase_observations(
         self, phase: str, *, need_deviation: bool = False, need_force: bool = False
     ) -> list[Observation]:
-        """A phase's observations for the core: those with a heading, and a deviation or force if needed."""
-        return [
-            Observation(o.compass_deg, o.deviation_deg, o.force)
-            for o in self.observations(phase)
-            if o.compass_deg is not None
-            and not (need_deviation and o.deviation_deg is None)
-            and not (need_force and o.force is None)
-        ]
+        """A phase's observations for the core (see :func:`phase_observations`)."""
+        return phase_observations(
+            self.observations(phase), phase, need_deviation=need_deviation, need_force=need_force
+        )
 
     def shore_readings(self) -> Readings | None:
-        values = tuple(v for o in self.observations("shore") for v in o.forces)
+        values = tuple(shore_values(self.observations("shore")))
         return Readings(values) if values else None
 
     # --- finishing ------------------------------------------------------------------------------

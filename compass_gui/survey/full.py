@@ -17,8 +17,6 @@ import math
 from dataclasses import dataclass, replace
 from typing import Any
 
-import numpy as np
-
 from compass_gui.core.coefficients import COEFFICIENT_NAMES
 from compass_gui.core.errors import CompassError, InputError
 from compass_gui.core.model import DeviationModel
@@ -374,6 +372,3 @@ class FullCompensationFlow(SurveyFlow):
 
     def airy_history(self) -> list[tuple[AiryInstruction, dict[str, Any]]]:
         return [(self._instruction(r), r) for r in self.airy_done]
-
-    def deviation_curve(self, headings: np.ndarray) -> np.ndarray:
-        return self.fit().model.deviation_by_compass(headings)[0]

@@ -65,7 +65,6 @@ class Printing(QObject):
         self._tasks = tasks
         self._paper = paper
         self._parent = parent
-        self.last_preview: QPrintPreviewDialog | None = None
 
     # --- what to print ------------------------------------------------------------------
 
@@ -154,7 +153,6 @@ class Printing(QObject):
             dialog.setWindowTitle(self.tr("Print preview"))
             dialog.paintRequested.connect(lambda printer: paint_pages(printer, svgs))
             dialog.resize(900, 1000)
-            self.last_preview = dialog
             if on_ready:
                 on_ready(dialog)
             else:
