@@ -123,21 +123,17 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 def build_window(folder: Path) -> MainWindow:
     """Open the log (seeding the demonstration on a new one) and build the main window."""
-    from compass_gui.store import CompassLog
     from compass_gui.store.settings import PALETTE
-    from compass_gui.survey.demo import seed_demo
-    from compass_gui.survey.workspace import Workspace
+    from compass_gui.survey.workspace import open_workspace
     from compass_gui.ui.main_window import MainWindow
     from compass_gui.ui.palettes import PaletteManager
 
-    log = CompassLog.open(folder)
+    workspace = open_workspace(folder)
     try:
-        if log.created:
-            seed_demo(log)
-        palettes = PaletteManager(log.setting(PALETTE))
-        return MainWindow(Workspace(log), palettes)
+        palettes = PaletteManager(workspace.log.setting(PALETTE))
+        return MainWindow(workspace, palettes)
     except Exception:
-        log.close()
+        workspace.log.close()
         raise
 
 

@@ -41,7 +41,7 @@ from compass_gui.core.records import (
 from compass_gui.core.swing import Observation
 from compass_gui.store.lock import LogLock
 from compass_gui.store.schema import migrate
-from compass_gui.store.settings import Setting
+from compass_gui.store.settings import LOG_INITIALISED, Setting
 
 __all__ = ["DATABASE_NAME", "CompassLog", "HasRecordsError", "RecordCount", "RecordNotFoundError"]
 
@@ -101,7 +101,7 @@ class CompassLog:
         self._db = connection
         self.folder = folder
         self._lock = lock
-        self.created = created  # True if this open made a new, empty log
+        self.created = created  # True if this open made the database file
 
     # --- opening and closing ---------------------------------------------------
 
@@ -623,6 +623,18 @@ class CompassLog:
             return survey
 
     # --- settings ------------------------------------------------------------------------
+
+    @property
+    def is_new(self) -> bool:
+        """True until :meth:`mark_initialised` has been committed (the demonstration is seeded then).
+
+        A crash during the first start leaves the log new, so the next start
+        seeds it again rather than leaving it without the demonstration.
+        """
+        return not self.setting(LOG_INITIALISED)
+
+    def mark_initialised(self) -> None:
+        self.set_setting(LOG_INITIALISED, 1)
 
     def setting(self, setting: Setting[T]) -> T:
         row = self._db.execute("SELECT value FROM setting WHERE key = ?", (setting.key,)).fetchone()

@@ -123,6 +123,9 @@ VALIDITY_DAYS = Setting(
     maximum=3650,
 )
 
+# Not a user's setting: set once, in the transaction that seeds a new log.
+LOG_INITIALISED = Setting("log_initialised", int, 0, "The new log has been set up", choices=(0, 1))
+
 ALL_SETTINGS: tuple[Setting[Any], ...] = (
     TABLE_STEP,
     ANGLE_FORMAT,

@@ -258,11 +258,18 @@ class SurveyFlow:
         return self.log.setting(VALIDITY_DAYS)
 
     def finish(self) -> Card:
-        """Make the new card, end the survey; returns the card stored."""
-        card = self.log.add_card(self.new_card())
-        self.log.finish_survey(self.survey.id)  # type: ignore[arg-type]
+        """Make the new card and end the survey in one transaction; returns the card stored.
+
+        A crash can leave either an open survey without its card or a finished
+        survey with it, never a card on an open survey (which, resumed, would
+        make a second card).
+        """
+        card = self.new_card()
+        with self.log.transaction():
+            stored = self.log.add_card(card)
+            self.log.finish_survey(self.survey.id)  # type: ignore[arg-type]
         self.survey = self.log.survey(self.survey.id)  # type: ignore[arg-type]
-        return card
+        return stored
 
     def new_card(self) -> Card:
         raise NotImplementedError

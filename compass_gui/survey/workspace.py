@@ -39,6 +39,7 @@ from compass_gui.store.settings import (
 
 __all__ = [
     "CardContext",
+    "open_workspace",
     "CompassNode",
     "DisplayOptions",
     "ImportResult",
@@ -87,6 +88,26 @@ class ImportResult:
     compass: Compass
     card: Card | None = None
     survey: Survey | None = None
+
+
+def open_workspace(folder: Path | str, today: dt.date | None = None) -> Workspace:
+    """Open the compass log in ``folder``; a new one gets the demonstration vessel.
+
+    The demonstration and the mark that the log is set up commit together, so
+    a crash during the first start leaves a log that is still new.
+    """
+    from compass_gui.survey.demo import seed_demo  # the simulator only for a new log
+
+    log = CompassLog.open(folder)
+    try:
+        if log.is_new:
+            with log.transaction():
+                seed_demo(log, today)
+                log.mark_initialised()
+        return Workspace(log, today)
+    except BaseException:
+        log.close()
+        raise
 
 
 def write_json_atomically(path: Path, document: dict[str, Any]) -> None:
