@@ -86,7 +86,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         window = build_window(folder)
     except Exception as error:  # the reason, in words, instead of a traceback
-        message = f"{APP_NAME}: cannot open the compass log in {folder}: {error}"
+        message = f"{APP_NAME}: {_why_not_started(folder, error)}"
         print(message, file=sys.stderr)
         if not args.check:
             QMessageBox.critical(None, "Compass deviation", message)
@@ -116,9 +116,45 @@ def main(argv: Sequence[str] | None = None) -> int:
             ),
         )
     window.show()
+    if args.check:
+        for notice in start_notices_text(window):
+            print(f"{APP_NAME}: {notice}", file=sys.stderr)
+    else:
+        QTimer.singleShot(0, lambda: start_notices(window))
     code = app.exec()
     window.workspace.log.close()
     return code
+
+
+def _why_not_started(folder: Path, error: Exception) -> str:
+    """The reason the log did not open, in one line; the log's own errors already name the file."""
+    from compass_gui.store import LogError, LogLockedError
+
+    if isinstance(error, LogError | LogLockedError):
+        return str(error)
+    return f"cannot open the compass log in {folder}: {error}"
+
+
+def start_notices_text(window: MainWindow) -> list[str]:
+    """What the user must hear about the start: a damaged log set aside, a backup that failed."""
+    workspace = window.workspace
+    notices = []
+    if workspace.recovery is not None:
+        notices.append(workspace.recovery.describe())
+    if workspace.start_backup_problem:
+        notices.append(workspace.start_backup_problem)
+    return notices
+
+
+def start_notices(window: MainWindow) -> None:
+    """Once the window is shown: a failed backup in the status bar; after damage, offer the backup."""
+    from compass_gui.ui.backup_dialog import offer_restore_after_damage
+
+    workspace = window.workspace
+    if workspace.start_backup_problem:
+        window.statusBar().showMessage(workspace.start_backup_problem, 60000)
+    if workspace.recovery is not None:
+        offer_restore_after_damage(window)
 
 
 def build_window(folder: Path) -> MainWindow:

@@ -40,14 +40,18 @@ from compass_gui.core import (
 from compass_gui.core.documents import (
     Field,
     loads,
+    old_table_departure,
+    read_force,
     read_instrument_errors,
     read_lambda,
     read_model,
     read_observations,
     read_shore,
+    read_table,
 )
+from compass_gui.core.errors import InputError
 from compass_gui.core.single import DEFAULT_UPDATE_TOLERANCE_DEG
-from compass_gui.core.swing import DEFAULT_TOLERANCE_DEG
+from compass_gui.core.swing import DEFAULT_TOLERANCE_DEG, Observation
 
 Document = dict[str, Any]
 
@@ -105,12 +109,62 @@ def _coefficients_json(values: dict[str, float]) -> dict[str, float]:
     return {name: _r(values[name]) for name in COEFFICIENT_NAMES}
 
 
+# Aboard, a deflector reads λ·h times what it reads ashore: about 0.5–1.2 on real ships.
+FORCE_RATIO_RANGE = (0.02, 10.0)
+
+
+def _check_force_ratios(
+    observations: Sequence[Observation], shore_mean: float, path: str = "observations[{}].force"
+) -> None:
+    """Refuse a deflector reading that cannot be a reading aboard, given the shore reading."""
+    low, high = FORCE_RATIO_RANGE
+    for index, o in enumerate(observations):
+        if o.force is None:
+            continue
+        ratio = o.force / shore_mean
+        if not low <= ratio <= high:
+            raise InputError(
+                path.format(index),
+                f"{o.force:g} is {ratio:.3g} times the shore reading {shore_mean:g}; aboard a "
+                "deflector reads about 0.5–1.2 times what it reads ashore: check both",
+            )
+
+
+def _check_lambda(value: float | None, what: str = "the fitted λ") -> None:
+    if value is not None and not (math.isfinite(value) and 0.0 < value < 2.0):
+        raise CompassError(
+            f"{what} = {value:.4g} is not a shielding coefficient (0 < λ < 2); "
+            "check the deflector readings and shore_force"
+        )
+
+
+def _tolerance(doc: Field, default: float) -> float:
+    if not doc.has("tolerance"):
+        return default
+    value = doc["tolerance"].positive(f"{default:g}")
+    if value > 90.0:
+        raise doc["tolerance"].error(
+            f"{value:g}° is not a tolerance; write degrees, like {default:g}"
+        )
+    return value
+
+
 # --- subcommands --------------------------------------------------------------
 
 
 def cmd_table(doc: Field, args: argparse.Namespace) -> Document:
     model = read_model(doc)
     lam = read_lambda(doc["lambda"]) if doc.has("lambda") else None
+    warnings: list[str] = []
+    old_table = None
+    if doc.has("table") and not doc.has("coefficients") and not doc.has("harmonics"):
+        departure = old_table_departure(read_table(doc["table"]), model)
+        old_table = {
+            "largest_difference": _r(departure.largest_deg),
+            "compass": _r(departure.compass_deg),
+        }
+        if departure.warning:
+            warnings.append(departure.warning)
     headings = table_headings(args.step)
     by_compass = model.table_by_compass(headings)
     by_magnetic = model.table_by_magnetic(headings)
@@ -135,8 +189,10 @@ def cmd_table(doc: Field, args: argparse.Namespace) -> Document:
         "harmonics": _coefficients_json(model.harmonics().as_dict()),
         "lambda": lam,
         "max_deviation": {"deviation": _r(largest), "compass": _r(where)},
+        "old_table": old_table,
         "by_compass": rows(by_compass, "compass", "magnetic"),
         "by_magnetic": rows(by_magnetic, "magnetic", "compass"),
+        "warnings": warnings,
     }
 
 
@@ -151,9 +207,12 @@ def _sigma_options(doc: Field) -> tuple[InstrumentErrors, dict[str, float]]:
 def cmd_fit(doc: Field, args: argparse.Namespace) -> Document:
     observations = read_observations(doc["observations"], deviation=True, force=False)
     shore = read_shore(doc["shore_force"]) if doc.has("shore_force") else None
-    tolerance = doc["tolerance"].positive("3") if doc.has("tolerance") else DEFAULT_TOLERANCE_DEG
+    if shore is not None:
+        _check_force_ratios(observations, shore.mean)
+    tolerance = _tolerance(doc, DEFAULT_TOLERANCE_DEG)
     _, options = _sigma_options(doc)
     fit = fit_swing(observations, shore.mean if shore else None, tolerance_deg=tolerance, **options)
+    _check_lambda(fit.lam)
     warnings = list(fit.warnings)
     if shore is None and any(o.force is not None for o in observations):
         warnings.append("deflector readings were given without a shore_force: λ not fitted")
@@ -194,11 +253,14 @@ def cmd_fit(doc: Field, args: argparse.Namespace) -> Document:
 def cmd_lambda(doc: Field, args: argparse.Namespace) -> Document:
     shore = read_shore(doc["shore_force"])
     observations = read_observations(doc["observations"], deviation=False, force=True)
+    _check_force_ratios(observations, shore.mean)
     card = _card(doc)
     coefficients = (
         read_model(card).coefficients if card.has("coefficients") or card.has("harmonics") else None
     )
     fit = fit_lambda(observations, shore, coefficients)
+    _check_lambda(fit.lam)
+    _check_lambda(fit.lambda_mean, "λ by the mean ΣH_k/(nH)")
     return {
         "lambda": _r(fit.lam),
         "lambda_mean": _r(fit.lambda_mean),
@@ -224,12 +286,11 @@ def cmd_update(doc: Field, args: argparse.Namespace) -> Document:
     obs = doc["observation"]
     compass = obs["compass"].heading()
     deviation = obs["deviation"].deviation()
-    force = obs["force"].positive("41.5")
+    force = read_force(obs["force"])
     shore = read_shore(obs["shore_force"])
+    _check_force_ratios([Observation(compass, deviation, force)], shore.mean, "observation.force")
     errors = read_instrument_errors(doc.get("sigma"))
-    tolerance = (
-        doc["tolerance"].positive("1") if doc.has("tolerance") else DEFAULT_UPDATE_TOLERANCE_DEG
-    )
+    tolerance = _tolerance(doc, DEFAULT_UPDATE_TOLERANCE_DEG)
     result = single_heading_update(
         coefficients,
         lam,
@@ -275,7 +336,10 @@ def cmd_errors(doc: Field, args: argparse.Namespace) -> Document:
     coefficients = None
     if card.has("coefficients") or card.has("harmonics"):
         coefficients = read_model(card).coefficients
-    ratio = doc["force_ratio"].positive("1.0") if doc.has("force_ratio") else None
+    ratio = None
+    if doc.has("force_ratio"):
+        low, high = FORCE_RATIO_RANGE
+        ratio = doc["force_ratio"].bounded(low, high, "1.0", "H_k/H")
     analytic = update_errors(headings, errors, ratio, coefficients=coefficients)
     rows = [
         {
@@ -353,8 +417,6 @@ def cmd_simulate(doc: Field | None, args: argparse.Namespace) -> Document:
     """A swing observed on a random ship: an input for ``fit`` or ``lambda`` to practise on."""
     rng = np.random.default_rng(args.seed)
     ship = Ship.random(rng, compensated=not args.uncompensated)
-    if not 4 <= args.headings <= 360:
-        raise UsageError("--headings must be between 4 and 360")
     headings = table_headings(360.0 / args.headings)
     readings = ship.readings_by_compass(
         headings, deviation_noise_deg=args.noise, force_noise_rel=args.noise / 50.0, rng=rng
@@ -419,6 +481,15 @@ def text_table(result: Document) -> str:
 
     lines += block("By compass heading", result["by_compass"], "compass", "magnetic")
     lines += block("By magnetic heading", result["by_magnetic"], "magnetic", "compass")
+    old = result.get("old_table")
+    if old is not None:
+        lines += [
+            "",
+            f"The old table departs from the fitted curve by at most "
+            f"{format_deviation(old['largest_difference'], 2)} at {format_heading(old['compass'])}",
+        ]
+    if result.get("warnings"):
+        lines += [""] + [f"Warning: {w}" for w in result["warnings"]]
     return "\n".join(lines)
 
 
@@ -549,6 +620,42 @@ def _trials(text: str) -> int:
     return value
 
 
+def _seed(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"the seed must be a whole number, got {text!r}") from None
+    if not 0 <= value < 2**64:
+        raise argparse.ArgumentTypeError(f"the seed must be between 0 and 2⁶⁴ − 1, got {text}")
+    return value
+
+
+def _headings(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"the number of headings must be a whole number, got {text!r}"
+        ) from None
+    if not 4 <= value <= 360:
+        raise argparse.ArgumentTypeError(
+            f"the number of headings must be between 4 and 360, got {text}"
+        )
+    return value
+
+
+def _noise(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"the noise must be a number of degrees, got {text!r}"
+        ) from None
+    if not math.isfinite(value) or not 0.0 <= value <= 10.0:
+        raise argparse.ArgumentTypeError(f"the noise must be between 0 and 10 degrees, got {text}")
+    return value
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(
         prog="compass-cli",
@@ -576,7 +683,7 @@ def build_parser() -> argparse.ArgumentParser:
     errors = add("errors", "m_B, m_C against compass heading (the seed's Fig. 1)")
     errors.add_argument("--step", type=_step, default=15.0, help="step in degrees (default 15)")
     errors.add_argument("--monte-carlo", type=_trials, metavar="N", help="also simulate N trials")
-    errors.add_argument("--seed", type=int, default=None, help="seed for the simulation")
+    errors.add_argument("--seed", type=_seed, default=None, help="seed for the simulation")
     card = add("card", "the deviation card as a PDF to print and post by the compass")
     report = add("report", "the survey report as a PDF (a survey exported by compass-gui)")
     for printing in (card, report):
@@ -597,29 +704,75 @@ def build_parser() -> argparse.ArgumentParser:
         "--card", metavar="CARD", help="the card issued, as exported (its last page)"
     )
     simulate = add("simulate", "observations of a random ship, to practise on", file=False)
-    simulate.add_argument("--seed", type=int, default=None, help="seed of the ship and the noise")
-    simulate.add_argument("--headings", type=int, default=8, help="number of headings (default 8)")
-    simulate.add_argument("--noise", type=float, default=0.0, help="deviation noise in degrees")
+    simulate.add_argument("--seed", type=_seed, default=None, help="seed of the ship and the noise")
+    simulate.add_argument(
+        "--headings", type=_headings, default=8, help="number of headings, 4–360 (default 8)"
+    )
+    simulate.add_argument(
+        "--noise", type=_noise, default=0.0, help="deviation noise in degrees, 0–10"
+    )
     simulate.add_argument("--uncompensated", action="store_true", help="B and C up to 12°")
     return parser
 
 
+def _one_line(message: object) -> str:
+    """A message on one line, whatever the input put in it."""
+    return " ".join(str(message).split()) or "failed"
+
+
+def _check_finite(value: Any, path: str = "") -> None:
+    """Refuse a result with NaN or infinity anywhere in it (an input made the arithmetic overflow)."""
+    if isinstance(value, float) and not math.isfinite(value):
+        raise CompassError(
+            f"the result {path or 'value'} is not a finite number: the input's numbers are too "
+            "large for the computation; check them"
+        )
+    if isinstance(value, dict):
+        for key, item in value.items():
+            _check_finite(item, f"{path}.{key}" if path else str(key))
+    elif isinstance(value, list | tuple):
+        for index, item in enumerate(value):
+            _check_finite(item, f"{path}[{index}]")
+
+
+def run(argv: Sequence[str] | None) -> tuple[argparse.Namespace, Document]:
+    """Parse the command line and run the subcommand (raises UsageError or CompassError)."""
+    args = build_parser().parse_args(argv)
+    handler, _ = COMMANDS[args.command]
+    doc = _read_document(args.file) if hasattr(args, "file") else None
+    try:
+        # Overflow in the arithmetic is an error, not a warning on stderr and an inf in the output.
+        with np.errstate(over="raise", divide="raise", invalid="raise", under="ignore"):
+            result = handler(doc, args)
+    except (FloatingPointError, OverflowError, ZeroDivisionError) as error:
+        raise CompassError(
+            f"the computation overflows with these numbers ({_one_line(error)}); check the input"
+        ) from None
+    _check_finite(result)
+    return args, result
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     try:
-        args = build_parser().parse_args(argv)
-        handler, as_text = COMMANDS[args.command]
-        doc = _read_document(args.file) if hasattr(args, "file") else None
-        result = handler(doc, args)
+        args, result = run(argv)
+        _, as_text = COMMANDS[args.command]
+        output = json.dumps(result, indent=2, ensure_ascii=False) if args.json else as_text(result)
     except UsageError as error:
-        print(f"compass-cli: {error}", file=sys.stderr)
+        print(f"compass-cli: {_one_line(error)}", file=sys.stderr)
         return 2
     except CompassError as error:
-        print(f"compass-cli: {error}", file=sys.stderr)
+        print(f"compass-cli: {_one_line(error)}", file=sys.stderr)
         return 1
     except KeyboardInterrupt:
         print("compass-cli: interrupted", file=sys.stderr)
         return 130
-    output = json.dumps(result, indent=2, ensure_ascii=False) if args.json else as_text(result)
+    except Exception as error:  # a bug: still one line, and a way to report it
+        print(
+            f"compass-cli: internal error, please report it: {type(error).__name__}: "
+            f"{_one_line(error)}",
+            file=sys.stderr,
+        )
+        return 1
     try:
         print(output)
         sys.stdout.flush()

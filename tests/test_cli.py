@@ -263,6 +263,18 @@ BAD = [
         "observation.force: must be positive",
     ),
     ("errors", '{"sigma": {"deviation": -1}}', "sigma.deviation"),
+    ("table", '{"coefficients": {"A": 1e308, "B": 0, "C": 0, "D": 0, "E": 0}}', "coefficients.A"),
+    ("table", '{"coefficients": {"A": 1e400, "B": 0, "C": 0, "D": 0, "E": 0}}', "coefficients.A"),
+    (
+        "table",
+        '{"coefficients": {"A": 0, "A": 1, "B": 0, "C": 0, "D": 0, "E": 0}}',
+        "duplicate key 'A'",
+    ),
+    ("table", '{"lambda": ' + "1" * 5000 + "}", "lambda: a number of 5000 digits"),
+    ("table", '{"lambda": ' + "1" * 400 + "}", "lambda: a number of 400 digits"),
+    ("fit", '{"observations": {"a": 1}}', "observations: expected a list"),
+    ("fit", '{"observations": [{"compass": true, "deviation": 1}]}', "observations[0].compass"),
+    ("errors", '{"sigma": {"deviation": 1e308}}', "sigma.deviation"),
 ]
 
 
@@ -339,3 +351,39 @@ def test_simulate_makes_a_fit_input(capsys: pytest.CaptureFixture[str], tmp_path
     document = json.loads(out)
     result = run_json(capsys, tmp_path, "fit", document)
     assert result["coefficients"] == pytest.approx(document["truth"]["coefficients"], abs=0.05)
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["table", "x.json", "--step", "nan"],
+        ["errors", "x.json", "--seed", "-1"],
+        ["errors", "x.json", "--monte-carlo", "1e9"],
+        ["simulate", "--headings", "0"],
+        ["simulate", "--noise", "nan"],
+        ["simulate", "--noise", "inf"],
+        ["simulate", "--noise", "1e308"],
+        ["simulate", "--seed", "-1"],
+    ],
+)
+def test_bad_numbers_on_the_command_line(
+    capsys: pytest.CaptureFixture[str], argv: list[str]
+) -> None:
+    code, out, err = run(capsys, *argv)
+    assert (code, out, err.count("\n")) == (2, "", 1), err
+    assert err.startswith("compass-cli: ")
+
+
+def test_an_old_table_is_kept_and_checked(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    rows = [{"compass": h, "deviation": 1.0} for h in range(0, 360, 45)]
+    rows[2]["deviation"] = 3.0
+    result = run_json(capsys, tmp_path, "table", {"table": rows})
+    assert result["old_table"]["compass"] == 90.0
+    assert result["old_table"]["largest_difference"] > 0.5
+    assert any("departs from a deviation curve" in w for w in result["warnings"])
+    code, out, _ = run(capsys, "table", str(tmp_path / "input.json"))
+    assert code == 0 and "Warning: the old table departs" in out
+    exact = run_json(capsys, tmp_path, "table", ship_document(SHIP))
+    assert exact["old_table"] is None and exact["warnings"] == []

@@ -24,9 +24,7 @@ class HistoryPoint:
 
     card: Card
     coefficients_deg: dict[str, float]
-    moved_deg: dict[
-        str, float
-    ]  # how far each coefficient moved since the card before (or as found)
+    moved_deg: dict[str, float]  # how far each coefficient moved from the card in force before
     drifted: tuple[str, ...]  # names of coefficients that moved beyond the tolerance
 
     @property
@@ -74,21 +72,32 @@ def card_history(
     age_limit_days: int = 365,
     drift_tolerance_deg: float = 1.0,
 ) -> CardHistory:
-    """The history of a compass's cards (oldest first)."""
+    """The history of a compass's cards (oldest first).
+
+    A coefficient has *moved* by the difference from the card in force before:
+    for a single-heading update, B and C as found against that card's (the
+    one it updated, else the card before it), whether or not the correctors
+    were then moved; for any other card, every coefficient against the card
+    before it.
+    """
     ordered = sorted(cards, key=lambda c: (c.issued, c.id or 0))
+    by_id = {card.id: card for card in ordered if card.id is not None}
     points: list[HistoryPoint] = []
-    previous: dict[str, float] | None = None
+    previous: Card | None = None
     for card in ordered:
         values = card.coefficients.degrees()
         moved: dict[str, float] = {}
         if card.update is not None:
+            before = by_id.get(card.previous_id, previous) if card.previous_id else previous
+            base = before.coefficients.degrees() if before is not None else values
             moved = {
-                "B": card.update.found_B_deg - values["B"],
-                "C": card.update.found_C_deg - values["C"],
+                "B": card.update.found_B_deg - base["B"],
+                "C": card.update.found_C_deg - base["C"],
             }
         elif previous is not None:
-            moved = {name: values[name] - previous[name] for name in COEFFICIENT_NAMES}
+            base = previous.coefficients.degrees()
+            moved = {name: values[name] - base[name] for name in COEFFICIENT_NAMES}
         drifted = tuple(name for name, change in moved.items() if abs(change) > drift_tolerance_deg)
         points.append(HistoryPoint(card, values, moved, drifted))
-        previous = values
+        previous = card
     return CardHistory(tuple(points), today, age_limit_days)

@@ -42,6 +42,7 @@ __all__ = [
     "DeviationModel",
     "DeviationTable",
     "force_bracket",
+    "largest_difference",
     "table_headings",
 ]
 
@@ -142,11 +143,15 @@ class DeviationModel:
         |α| > |β|.
         """
         a, b, g = self._alpha, self._beta, self._gamma
-        det = abs(a) ** 2 - abs(b) ** 2
-        if det <= 0.0:
-            return -1.0
-        v = (-g * a.conjugate() + b * g.conjugate()) / det
-        return 1.0 - abs(v)
+        try:
+            det = abs(a) ** 2 - abs(b) ** 2
+            if det <= 0.0:
+                return -1.0
+            v = (-g * a.conjugate() + b * g.conjugate()) / det
+            margin = 1.0 - abs(v)
+        except (OverflowError, ZeroDivisionError):
+            return -1.0  # coefficients beyond any float arithmetic: no compass settles
+        return margin if math.isfinite(margin) else -1.0
 
     # --- by magnetic heading: closed form ---------------------------------
 
@@ -354,3 +359,19 @@ def force_bracket(
 
 def _describe(coefficients: ExactCoefficients) -> str:
     return ", ".join(f"{k}={v:.3g}°" for k, v in coefficients.degrees().items())
+
+
+def largest_difference(
+    first: ExactCoefficients, second: ExactCoefficients, step_deg: float = 1.0
+) -> tuple[float, float]:
+    """The largest difference of two deviation curves by compass heading: (first − second in degrees, where).
+
+    >>> a, b = ExactCoefficients.from_degrees(B=1.0), ExactCoefficients()
+    >>> [round(v, 3) for v in largest_difference(a, b)]
+    [1.0, 90.0]
+    """
+    headings = table_headings(step_deg)
+    one, _ = DeviationModel(first).deviation_by_compass(headings)
+    other, _ = DeviationModel(second).deviation_by_compass(headings)
+    worst = int(np.argmax(np.abs(one - other)))
+    return float(one[worst] - other[worst]), float(headings[worst])

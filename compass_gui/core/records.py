@@ -8,6 +8,7 @@ log has stored the record.
 from __future__ import annotations
 
 import datetime as dt
+import math
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -170,9 +171,19 @@ class Correctors:
         )
 
 
+UpdateVerdict = Literal["within", "restored", "unchecked", "not_adjusted", "check_failed"]
+_DEFAULT_UPDATE_TOLERANCE_DEG = 1.0  # the setting's default, for records written before it was kept
+
+
 @dataclass(frozen=True)
 class UpdateRecord:
-    """What a single-heading update found and did (angles in degrees)."""
+    """What a single-heading update found and did (angles in degrees).
+
+    ``table_change_deg`` is how far the card in force was off, at worst over
+    all headings, with B and C as found; ``tolerance_deg`` what it was judged
+    against; ``check_confirmed`` whether a check observation agreed with the
+    new card (None: no check was made).
+    """
 
     compass_deg: float
     deviation_deg: float
@@ -186,6 +197,72 @@ class UpdateRecord:
     source: str = "direct"
     check_compass_deg: float | None = None
     check_deviation_deg: float | None = None
+    table_change_deg: float | None = None
+    tolerance_deg: float | None = None
+    check_confirmed: bool | None = None
+
+    @property
+    def off_by_deg(self) -> float:
+        """How far the card in force was off (for old records: √(ΔB² + ΔC²), its first-order value)."""
+        if self.table_change_deg is not None:
+            return self.table_change_deg
+        return math.hypot(self.delta_B_deg, self.delta_C_deg)
+
+    @property
+    def tolerance(self) -> float:
+        return (
+            self.tolerance_deg if self.tolerance_deg is not None else _DEFAULT_UPDATE_TOLERANCE_DEG
+        )
+
+    @property
+    def within_tolerance(self) -> bool:
+        return self.off_by_deg <= self.tolerance
+
+    @property
+    def verdict(self) -> UpdateVerdict:
+        """What the update established.
+
+        * ``within``: found within tolerance, nothing moved;
+        * ``restored``: B and C restored and a check observation confirms it;
+        * ``unchecked``: restored, but no check observation confirms it yet;
+        * ``not_adjusted``: beyond tolerance and the correctors were not moved;
+        * ``check_failed``: a check observation contradicts the card.
+        """
+        if self.check_confirmed is False:
+            return "check_failed"
+        if self.adjusted:
+            return "restored" if self.check_confirmed else "unchecked"
+        return "within" if self.within_tolerance else "not_adjusted"
+
+    @property
+    def extends_validity(self) -> bool:
+        """Only a compass known to be within tolerance gets a longer validity."""
+        return self.verdict in ("within", "restored")
+
+    def describe(self) -> str:
+        """The verdict in plain words, as the card and the report print it."""
+        off = f"{self.off_by_deg:.1f}° (tolerance {self.tolerance:g}°)"
+        return {
+            "within": f"Within tolerance: the card was off by at most {off}; no adjustment.",
+            "restored": (
+                f"B and C restored with the correctors (ΔB {self.delta_B_deg:+.1f}°, "
+                f"ΔC {self.delta_C_deg:+.1f}°); the check observation confirms the card."
+            ),
+            "unchecked": (
+                f"B and C restored with the correctors (ΔB {self.delta_B_deg:+.1f}°, "
+                f"ΔC {self.delta_C_deg:+.1f}°), NOT yet confirmed by a check observation: "
+                "validity not extended."
+            ),
+            "not_adjusted": (
+                f"THE COMPASS NEEDS ADJUSTING: the card in force was off by up to {off}; "
+                "the correctors were not moved, this table has B and C as found. "
+                "Validity not extended."
+            ),
+            "check_failed": (
+                "The check observation does NOT confirm the card: swing the ship. "
+                "Validity not extended."
+            ),
+        }[self.verdict]
 
     def as_dict(self) -> dict[str, Any]:
         return {
@@ -199,26 +276,62 @@ class UpdateRecord:
             "source": self.source,
             "check": None
             if self.check_compass_deg is None
-            else {"compass": self.check_compass_deg, "deviation": self.check_deviation_deg},
+            else {
+                "compass": self.check_compass_deg,
+                "deviation": self.check_deviation_deg,
+                "confirmed": self.check_confirmed,
+            },
+            "table_change": self.table_change_deg,
+            "tolerance": self.tolerance_deg,
         }
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> UpdateRecord:
+        """Read a record (KeyError, TypeError or ValueError if it is not one)."""
+        if not isinstance(data, dict):
+            raise TypeError("an update record is an object")
         check = data.get("check") or {}
-        return cls(
-            float(data["compass"]),
-            float(data["deviation"]),
-            float(data["force"]),
-            float(data["shore_force"]),
-            float(data["found"]["B"]),
-            float(data["found"]["C"]),
-            float(data["delta"]["B"]),
-            float(data["delta"]["C"]),
-            bool(data["adjusted"]),
+        if not isinstance(check, dict):
+            raise TypeError("check is an object")
+        confirmed = check.get("confirmed")
+        if confirmed is not None and not isinstance(confirmed, bool):
+            raise TypeError("check.confirmed is true, false or null")
+        if not isinstance(data["adjusted"], bool):
+            raise TypeError("adjusted is true or false")
+        record = cls(
+            _finite(data["compass"]),
+            _finite(data["deviation"]),
+            _finite(data["force"]),
+            _finite(data["shore_force"]),
+            _finite(data["found"]["B"]),
+            _finite(data["found"]["C"]),
+            _finite(data["delta"]["B"]),
+            _finite(data["delta"]["C"]),
+            data["adjusted"],
             str(data.get("source", "direct")),
-            None if check.get("compass") is None else float(check["compass"]),
-            None if check.get("deviation") is None else float(check["deviation"]),
+            _optional_finite(check.get("compass")),
+            _optional_finite(check.get("deviation")),
+            _optional_finite(data.get("table_change")),
+            _optional_finite(data.get("tolerance")),
+            confirmed,
         )
+        if record.force <= 0 or record.shore_force <= 0:
+            raise ValueError("deflector readings are positive")
+        return record
+
+
+def _finite(value: Any) -> float:
+    """A finite float from a stored number (TypeError/ValueError otherwise)."""
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise TypeError(f"expected a number, got {value!r}")
+    number = float(value)
+    if not math.isfinite(number):
+        raise ValueError(f"expected a finite number, got {value!r}")
+    return number
+
+
+def _optional_finite(value: Any) -> float | None:
+    return None if value is None else _finite(value)
 
 
 @dataclass(frozen=True)
@@ -239,11 +352,13 @@ class Card:
     survey_id: int | None = None
     update: UpdateRecord | None = None
     id: int | None = None
+    # the tables the card was issued with (core.card_check): kept by the log, checked before use
+    seal: tuple[float, ...] = field(default=(), repr=False, compare=False)
 
     def __post_init__(self) -> None:
         if self.kind not in CARD_KINDS:
             raise InputError("card kind", f"must be one of {', '.join(CARD_KINDS)}")
-        if self.lam is not None and not 0.0 < self.lam <= 2.0:
+        if self.lam is not None and not (math.isfinite(self.lam) and 0.0 < self.lam < 2.0):
             raise InputError("lambda", f"λ = {self.lam:g} is not a shielding coefficient")
 
     def age_days(self, today: dt.date) -> int:

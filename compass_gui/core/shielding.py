@@ -24,7 +24,7 @@ from compass_gui.core.angles import format_heading
 from compass_gui.core.coefficients import ExactCoefficients, ShieldingConstants
 from compass_gui.core.errors import InputError
 from compass_gui.core.model import DeviationModel, force_bracket
-from compass_gui.core.swing import Observation, fit_swing, heading_gaps
+from compass_gui.core.swing import Observation, check_lambda, fit_swing, heading_gaps
 
 __all__ = [
     "LAMBDA_REQUIRED_REL",
@@ -86,8 +86,9 @@ class LambdaFit:
 
     @property
     def adequate(self) -> bool:
-        """Known well enough for a single-heading update (±0.8 %)."""
-        return self.relative_std is not None and self.relative_std <= LAMBDA_REQUIRED_REL
+        """Known well enough for a single-heading update (±0.8 %); never for an error that is not a number."""
+        error = self.relative_std
+        return error is not None and math.isfinite(error) and abs(error) <= LAMBDA_REQUIRED_REL
 
     @property
     def constants(self) -> ShieldingConstants:
@@ -153,6 +154,7 @@ def fit_lambda(
     )
     h = force_bracket(coefficients, np.radians(compass), np.radians(deviation))
     lam = float(h @ ratio / (h @ h))
+    warnings.extend(check_lambda(lam))
     lambda_std = None
     if ratio.size >= 2:
         scatter = float(np.sum((ratio - lam * h) ** 2)) / (ratio.size - 1)

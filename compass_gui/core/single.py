@@ -102,6 +102,8 @@ def single_heading_update(
 ) -> UpdateResult:
     """B, C, ΔB, ΔC from one heading, exact by eq. (8), with eqs. (12) and (16)–(18)."""
     lam = _positive(lam, "lambda")
+    if lam >= 2.0:
+        raise InputError("lambda", f"λ = {lam:g} is not a shielding coefficient (it lies below 2)")
     force = _positive(force, "force")
     shore_force = _positive(shore_force, "shore_force")
     errors = errors if errors is not None else InstrumentErrors()

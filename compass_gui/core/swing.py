@@ -33,6 +33,7 @@ from compass_gui.core.coefficients import (
 )
 from compass_gui.core.errors import GeometryError, InputError, UnstableCompassError
 from compass_gui.core.model import DeviationModel
+from compass_gui.core.stats import chi2_survival
 
 __all__ = [
     "DEFAULT_DEVIATION_SIGMA_DEG",
@@ -40,6 +41,7 @@ __all__ = [
     "Observation",
     "Residual",
     "SwingFit",
+    "check_lambda",
     "fit_swing",
     "heading_gaps",
 ]
@@ -50,6 +52,9 @@ DEFAULT_TOLERANCE_DEG = 3.0
 _OUTLIER_LIMIT = 3.0
 _GAP_LIMIT_DEG = 90.0
 _GEOMETRY_LIMIT = 2.0
+_CHI2_SIGNIFICANCE = 0.01  # the fit is refused as a curve when χ² is beyond its 99 % point
+LAMBDA_LIMITS = (0.0, 2.0)  # no compass has λ outside (refused)
+LAMBDA_USUAL = (0.6, 1.1)  # ships' compasses lie here (warned outside)
 _UNIFORM_VARIANCE = np.array([1.0, 2.0, 2.0, 2.0, 2.0])  # n·(JᵀJ)⁻¹ for evenly spread headings
 
 
@@ -268,6 +273,8 @@ def fit_swing(
         for i in range(n)
     )
 
+    fitted_lambda = float(params[5]) if with_force else None
+    lambda_warnings = check_lambda(fitted_lambda) if fitted_lambda is not None else []
     warnings = _warnings(
         compass,
         design[:n, :5] * sigma_d,
@@ -279,16 +286,53 @@ def fit_swing(
         with_force,
         int(has_force.sum()),
     )
+    if dof > 0 and chi2_survival(chi2, dof) < _CHI2_SIGNIFICANCE:
+        warnings.append(_misfit_warning(chi2, dof, deviation_sigma_deg, with_force))
+    warnings.extend(lambda_warnings)
     return SwingFit(
         coefficients=coefficients,
         std_deg=std_deg,
-        lam=float(params[5]) if with_force else None,
+        lam=fitted_lambda,
         lambda_std=lambda_std,
         sigma_deg=sigma_deg,
         residuals=residuals,
         dof=dof,
         classical=_classical(compass, observed),
         warnings=tuple(warnings),
+    )
+
+
+def check_lambda(lam: float) -> list[str]:
+    """Refuse a λ no compass can have (InputError); warn (returned) outside the usual 0.6–1.1.
+
+    λ = 1 + (a + e)/2 with the soft-iron parameters a, e well inside ±1: a
+    value ≤ 0 or ≥ 2 comes from wrong readings, not from a ship.
+    """
+    if not math.isfinite(lam) or not LAMBDA_LIMITS[0] < lam < LAMBDA_LIMITS[1]:
+        raise InputError(
+            "lambda",
+            f"these readings give λ = {lam:.4g}, which no compass has (λ lies between 0 and 2, "
+            "usually 0.6–1.1): check the shore reading and the deflector readings aboard",
+        )
+    low, high = LAMBDA_USUAL
+    if not low <= lam <= high:
+        return [
+            f"λ = {lam:.4f} is outside the usual {low:g}–{high:g}: check the shore reading "
+            "(away from iron, the same deflector) and the readings aboard"
+        ]
+    return []
+
+
+def _misfit_warning(chi2: float, dof: int, sigma_deg: float, with_force: bool) -> str:
+    """The readings scatter far more than their errors allow: say so, and what usually causes it."""
+    sigma = sigma_deg * math.sqrt(chi2 / dof)
+    forces = " and deflector readings" if with_force else ""
+    return (
+        f"the readings do not fit a deviation curve: they scatter {sigma:.2f}° where ±{sigma_deg:g}° "
+        f"is expected (χ² = {chi2:.1f} on {dof} degrees of freedom, beyond the 99 % limit). "
+        f"Check the deviations{forces} for a sign entered the wrong way (E/W), a mistyped compass "
+        "heading, a reading taken before the ship steadied, or magnetism that changed during the "
+        "swing (heel, a crane, cargo moved)"
     )
 
 

@@ -114,22 +114,23 @@ def card_print(
             + ": on compass heading "
             f"{format_heading(update.compass_deg, 1)} deviation {_deviation(update.deviation_deg)} ({_SOURCE.get(update.source, update.source)}), "
             f"deflector {update.force:.1f} (ashore {update.shore_force:.1f}); B found {format_deviation(update.found_B_deg, 2)}, "
-            f"C found {format_deviation(update.found_C_deg, 2)}; "
+            f"C found {format_deviation(update.found_C_deg, 2)}. {update.describe()}"
         )
-        as_found = abs(card.coefficients.degrees()["B"] - update.found_B_deg) < 1e-9
-        if update.adjusted:
-            made += "B and C restored with the correctors."
-        elif as_found:
-            made += "correctors not moved: this table has B and C as found."
-        else:
-            made += "within tolerance, no adjustment."
     valid = (
         f"Valid until {card.valid_until.isoformat()}"
         if card.valid_until
         else "Validity: as the adjuster decides"
     )
-    if card.kind == "update":
-        valid += " (validity extended by the update)"
+    if update is not None and card.kind == "update":
+        if update.extends_validity:
+            valid += " (validity extended by the update)"
+        elif update.verdict == "not_adjusted":
+            valid += (
+                f" — NOT extended: THE COMPASS NEEDS ADJUSTING (off by up to "
+                f"{update.off_by_deg:.1f}°, tolerance {update.tolerance:g}°)"
+            )
+        else:
+            valid += " — NOT extended by the update (see above)"
 
     harmonics = model.harmonics().as_dict()
     exact = card.coefficients.degrees()
@@ -144,7 +145,9 @@ def card_print(
         valid=valid,
         harmonics={n: format_deviation(harmonics[n], 2) for n in COEFFICIENT_NAMES},
         exact={n: format_deviation(exact[n], 2) for n in COEFFICIENT_NAMES},
-        lam=f"{card.lam:.4f}" if card.lam is not None else "not determined",
+        lam=f"{card.lam:.4f}"
+        if card.lam is not None
+        else "not determined: single-heading updates need λ; determine it with the deflector",
         constants=f"M {k['M']:+.2f}°   N {k['N']:.4f}   U {k['U']:+.2f}°   V {k['V']:.4f}",
         correctors=(
             ("Fore-and-aft magnets (B)", _magnets(correctors.b_magnets)),
@@ -235,8 +238,10 @@ def render_card(printed: CardPrint, paper: str = "A4") -> Figure:
         for line in _wrap(printed.made, 118):
             page.text(margin, y, line, size=8.5)
             y += 4.2
-        page.text(margin, y + 0.6, printed.valid, size=10, weight="bold")
-        y += 6.0
+        for line in _wrap(printed.valid, 95):
+            page.text(margin, y + 0.6, line, size=10, weight="bold")
+            y += 4.8
+        y += 1.2
 
         # coefficients on the left, correctors on the right
         top = y

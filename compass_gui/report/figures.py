@@ -66,8 +66,22 @@ def error_axes(
     axes.axvline(best, color="0.35", linewidth=1.0, linestyle=":")
     axes.axvline(worst, color="0.35", linewidth=1.0, linestyle="-.")
     top = float(max(analytic.m_B_deg.max(), analytic.m_C_deg.max())) * 1.45
-    axes.text(best, top * 0.03, f" best {format_heading(best, 0)}", fontsize=7, va="bottom")
-    axes.text(worst, top * 0.03, f" worst {format_heading(worst, 0)}", fontsize=7, va="bottom")
+    axes.text(
+        best,
+        top * 0.03,
+        f" best {format_heading(best, 0)}",
+        fontsize=7,
+        va="bottom",
+        parse_math=False,
+    )
+    axes.text(
+        worst,
+        top * 0.03,
+        f" worst {format_heading(worst, 0)}",
+        fontsize=7,
+        va="bottom",
+        parse_math=False,
+    )
     axes.set_ylim(0.0, top)
     axes.set_ylabel("Error of B and C (°)")
     _heading_axis(axes)

@@ -70,7 +70,11 @@ class Page:
         va: str = "baseline",
         **style: Any,
     ) -> None:
+        """``text`` at (x, y) mm, printed literally (no mathtext)."""
         fx, fy = self._xy(x, y)
+        # Names, notes and places come from files and users: "$", backslashes, "_", "^" are text,
+        # never mathtext (which would render "MV $x$" as maths, or raise on a bad "$...$").
+        style.setdefault("parse_math", False)
         self.figure.text(fx, fy, text, fontsize=size, fontweight=weight, ha=ha, va=va, **style)
 
     def line(

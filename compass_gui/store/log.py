@@ -6,6 +6,9 @@
 * Cards are never overwritten: a new card supersedes the old one, both stay.
   Observations are never deleted by the program: a wrong one is withdrawn.
 * One program per log: :class:`LogLock` refuses a second one.
+* Every SQLite failure is told in words (:mod:`compass_gui.store.faults`); a
+  read-only log is refused at open, a damaged one set aside (never deleted),
+  and rolling backups are kept in ``backups/`` (:mod:`compass_gui.store.backups`).
 
 The log speaks in the value objects of :mod:`compass_gui.core.records`;
 no row leaves this module.
@@ -14,14 +17,17 @@ no row leaves this module.
 from __future__ import annotations
 
 import datetime as dt
+import errno
 import json
+import os
 import sqlite3
 from collections.abc import Iterator, Sequence
-from contextlib import contextmanager
+from contextlib import contextmanager, suppress
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, TypeVar
 
+from compass_gui.core.card_check import card_seal, check_card
 from compass_gui.core.coefficients import ExactCoefficients
 from compass_gui.core.documents import (
     CardDocument,
@@ -39,14 +45,38 @@ from compass_gui.core.records import (
     Vessel,
 )
 from compass_gui.core.swing import Observation
-from compass_gui.store.lock import LogLock
+from compass_gui.store.backups import (
+    BackupInfo,
+    check_backup,
+    list_backups,
+    prune_backups,
+    restore_into,
+    write_backup,
+)
+from compass_gui.store.faults import (
+    ForeignDatabaseError,
+    LogConnection,
+    LogDamagedError,
+    LogError,
+    LogReadOnlyError,
+    error_code,
+    is_damage,
+)
+from compass_gui.store.lock import LOCK_NAME, LogLock
+from compass_gui.store.recovery import RecoveryReport, quick_check, set_aside, wal_problem
 from compass_gui.store.schema import migrate
 from compass_gui.store.settings import LOG_INITIALISED, Setting
 
-__all__ = ["DATABASE_NAME", "CompassLog", "HasRecordsError", "RecordCount", "RecordNotFoundError"]
+__all__ = [
+    "DATABASE_NAME",
+    "LOCK_NAME",
+    "CompassLog",
+    "HasRecordsError",
+    "RecordCount",
+    "RecordNotFoundError",
+]
 
 DATABASE_NAME = "compass-log.sqlite3"
-LOCK_NAME = "compass-log.lock"
 T = TypeVar("T", int, float, str)
 
 
@@ -88,6 +118,12 @@ class RecordCount:
         return ", ".join(parts) if parts else "nothing recorded"
 
 
+def _close(one: float | None, other: float | None) -> bool:
+    if one is None or other is None:
+        return one is other
+    return abs(one - other) < 1e-12
+
+
 def _now() -> str:
     return dt.datetime.now().isoformat(timespec="seconds")
 
@@ -96,45 +132,80 @@ class CompassLog:
     """An open compass log. Use :meth:`open`; close it when done (or use ``with``)."""
 
     def __init__(
-        self, connection: sqlite3.Connection, folder: Path, lock: LogLock | None, created: bool
+        self,
+        connection: sqlite3.Connection,
+        folder: Path,
+        lock: LogLock | None,
+        created: bool,
+        recovery: RecoveryReport | None = None,
     ) -> None:
         self._db = connection
         self.folder = folder
         self._lock = lock
         self.created = created  # True if this open made the database file
+        self.recovery = recovery  # what was done with a damaged log at this open, if anything
+
+    @property
+    def path(self) -> Path:
+        """The database file."""
+        return self.folder / DATABASE_NAME
 
     # --- opening and closing ---------------------------------------------------
 
     @classmethod
     def open(cls, folder: Path | str, *, lock: bool = True) -> CompassLog:
-        """Open (or create) the log in ``folder``; LogLockedError if another program has it."""
+        """Open (or create) the log in ``folder``, checked before anything is read from it.
+
+        Refused with the reason: LogLockedError (another program has it),
+        LogReadOnlyError (it cannot be written), ForeignDatabaseError (the file
+        is someone else's SQLite database), SchemaTooNewError. A damaged log is
+        renamed with its -wal and -shm (never deleted), a fresh log is started
+        (marked set up: no demonstration over real data) and :attr:`recovery`
+        says what was done.
+        """
         folder = Path(folder)
-        folder.mkdir(parents=True, exist_ok=True)
-        held = None
-        if lock:
-            held = LogLock(folder / LOCK_NAME)
-            held.acquire()
         path = folder / DATABASE_NAME
+        _check_writable(folder, path)
         created = not path.exists()
+        held = LogLock(path) if lock else None
+        if held:
+            try:
+                held.acquire()
+            except PermissionError as error:
+                raise LogReadOnlyError.at_open(path, _why_read_only(folder, path, error)) from None
+        connection: sqlite3.Connection | None = None
+        recovery = None
         try:
-            connection = sqlite3.connect(
-                path, isolation_level=None, check_same_thread=True, timeout=10.0
-            )
-            connection.execute("PRAGMA foreign_keys = ON")
-            connection.execute("PRAGMA journal_mode = WAL")
-            connection.execute("PRAGMA synchronous = FULL")
-            migrate(connection)
-        except Exception:
+            try:
+                connection = _connect(path)
+            except _Damaged as damage:
+                recovery = _set_aside(path, damage)
+                if held:
+                    held.relock()  # the old descriptor locks the renamed file
+                try:
+                    connection = _connect(path)
+                except _Damaged as again:
+                    raise again.as_error(path) from None
+                created = True
+            log = cls(connection, folder, held, created, recovery)
+            if recovery is not None:
+                log.mark_initialised()
+        except BaseException:
+            if connection is not None:
+                connection.close()
             if held:
                 held.release()
             raise
-        return cls(connection, folder, held, created)
+        return log
 
     def close(self) -> None:
-        self._db.close()
-        if self._lock:
-            self._lock.release()
-            self._lock = None
+        """Close the connection, then let go of the lock (in that order: see store/lock.py)."""
+        try:
+            self._db.close()
+        finally:
+            if self._lock:
+                self._lock.release()
+                self._lock = None
 
     def __enter__(self) -> CompassLog:
         return self
@@ -144,17 +215,68 @@ class CompassLog:
 
     @contextmanager
     def transaction(self) -> Iterator[sqlite3.Connection]:
-        """All or nothing: the writes inside commit together or not at all."""
+        """All or nothing: the writes inside commit together or not at all.
+
+        A failed COMMIT (a full disk) is rolled back too, so the log is left as
+        before the transaction and the next one starts clean.
+        """
         if self._db.in_transaction:
             yield self._db  # nested: the outer transaction decides
             return
         self._db.execute("BEGIN IMMEDIATE")
         try:
             yield self._db
+            self._db.execute("COMMIT")
         except BaseException:
-            self._db.execute("ROLLBACK")
+            self._rollback()
             raise
-        self._db.execute("COMMIT")
+
+    def _rollback(self) -> None:
+        """Undo the open transaction; after some failures SQLite has already done it."""
+        if not self._db.in_transaction:
+            return
+        with suppress(sqlite3.Error):  # the failure that brought us here is the one to tell
+            self._db.execute("ROLLBACK")
+
+    def check(self) -> str:
+        """'' if ``PRAGMA integrity_check`` finds the log sound, else its first findings."""
+        rows = [str(r[0]) for r in self._db.execute("PRAGMA integrity_check(5)").fetchall()]
+        return "" if rows == ["ok"] else "; ".join(rows)
+
+    # --- backups -------------------------------------------------------------------
+
+    def backup(self, *, now: dt.datetime | None = None) -> BackupInfo:
+        """Copy the log into ``<folder>/backups/`` (checked), keeping the last ten.
+
+        Call it between transactions (RuntimeError inside one). A copy that
+        holds the same as the newest backup replaces it. LogError if the copy
+        cannot be written or does not check out: the log itself is never
+        touched, and the older backups stay.
+        """
+        return write_backup(self._db, self.folder, now=now)
+
+    def backups(self) -> list[BackupInfo]:
+        """The backups, newest first, each read with a read-only connection."""
+        return list_backups(self.folder)
+
+    def restore(self, backup: BackupInfo | Path) -> BackupInfo | None:
+        """Put a backup's content into the log (the connection and the lock stay).
+
+        The backup is checked first (LogDamagedError, nothing changed, if it
+        is damaged or not a compass log). The log as it is now is backed up
+        before it is replaced, so a restore can be undone: that backup is
+        returned (None if the log held no vessel, nothing to keep).
+        """
+        path = backup.path if isinstance(backup, BackupInfo) else Path(backup)
+        check_backup(path)
+        safety = None
+        (vessels,) = self._db.execute("SELECT count(*) FROM vessel").fetchone()
+        if vessels:
+            safety = write_backup(self._db, self.folder, prune=False, dedupe=False)
+        restore_into(path, self._db)
+        migrate(self._db)
+        prune_backups(self.folder)
+        return safety
 
     def _one(self, sql: str, args: Sequence[Any], what: str) -> sqlite3.Row:
         cursor = self._db.execute(sql, args)
@@ -317,6 +439,7 @@ class CompassLog:
             survey_id=row["survey_id"],
             update=UpdateRecord.from_dict(update) if update else None,
             id=row["id"],
+            seal=tuple(json.loads(row["seal"])) if row["seal"] else (),
         )
 
     def cards(self, compass_id: int) -> list[Card]:
@@ -342,13 +465,14 @@ class CompassLog:
         return self._card(rows[0]) if rows else None
 
     def add_card(self, card: Card) -> Card:
-        """Store a new card; it supersedes the compass's current one, which stays."""
+        """Store a new card, checked and sealed with its tables; it supersedes the compass's current one, which stays."""
         self.compass(self._id(card.compass_id, "compass"))
+        check_card(card, "the new card")
         c = card.coefficients
         cursor = self._db.execute(
             """INSERT INTO card (compass_id, survey_id, previous_id, kind, issued, valid_until, observer, place,
-                   coef_a, coef_b, coef_c, coef_d, coef_e, lambda, correctors, update_record, notes, created)
-               VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)""",
+                   coef_a, coef_b, coef_c, coef_d, coef_e, lambda, correctors, update_record, notes, created, seal)
+               VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)""",
             (
                 card.compass_id,
                 card.survey_id,
@@ -368,6 +492,7 @@ class CompassLog:
                 json.dumps(card.update.as_dict()) if card.update else None,
                 card.notes,
                 _now(),
+                json.dumps(card_seal(card.coefficients)),
             ),
         )
         return self.card(cursor.lastrowid)  # type: ignore[arg-type]
@@ -552,8 +677,8 @@ class CompassLog:
             survey, vessel, compass, self.observations(survey_id, include_withdrawn=False)
         )
 
-    def _find_or_add(self, vessel: Vessel, compass: Compass) -> tuple[Vessel, Compass]:
-        """The vessel (by IMO number, else by name) and compass (by serial, else position) of a document."""
+    def _find(self, vessel: Vessel, compass: Compass) -> tuple[Vessel | None, Compass | None]:
+        """The vessel (by IMO number, else by name) and compass (by serial, else position) of a document, if known."""
         found = None
         for known in self.vessels():
             if known.demo:
@@ -564,13 +689,44 @@ class CompassLog:
                 found = known
                 break
         if found is None:
-            found = self.add_vessel(vessel)
+            return None, None
         for known_compass in self.compasses(found.id):  # type: ignore[arg-type]
             same_serial = compass.serial and known_compass.serial == compass.serial
             same_place = not compass.serial and known_compass.position == compass.position
             if same_serial or same_place:
                 return found, known_compass
-        return found, self.add_compass(replace(compass, vessel_id=found.id))
+        return found, None
+
+    def _find_or_add(self, vessel: Vessel, compass: Compass) -> tuple[Vessel, Compass]:
+        found, found_compass = self._find(vessel, compass)
+        if found is None:
+            found = self.add_vessel(vessel)
+        if found_compass is None:
+            found_compass = self.add_compass(replace(compass, vessel_id=found.id))
+        return found, found_compass
+
+    def already_imported(self, document: CardDocument | SurveyDocument) -> Card | Survey | None:
+        """The card (same date, kind, coefficients and λ) or survey (same kind, start and readings) already in the log."""
+        _, compass = self._find(document.vessel, document.compass)
+        if compass is None:
+            return None
+        if isinstance(document, CardDocument):
+            new = document.card
+            for card in self.cards(compass.id):  # type: ignore[arg-type]
+                same = (card.issued, card.kind) == (new.issued, new.kind) and _close(
+                    card.lam, new.lam
+                )
+                # the export writes degrees at full precision: equal to rounding, not to the bit
+                difference = card.coefficients.as_array() - new.coefficients.as_array()
+                if same and float(abs(difference).max()) < 1e-12:
+                    return card
+            return None
+        for survey in self.surveys(compass.id):  # type: ignore[arg-type]
+            if (survey.kind, survey.started) == (document.survey.kind, document.survey.started):
+                logged = self.observations(survey.id, include_withdrawn=True)  # type: ignore[arg-type]
+                if len(logged) == len(document.log):
+                    return survey
+        return None
 
     def import_card(self, document: CardDocument) -> Card:
         """Add an imported card (and its vessel and compass if new) in one transaction."""
@@ -654,3 +810,157 @@ class CompassLog:
         if value is None:
             raise RecordNotFoundError(f"the {what} has not been stored yet")
         return value
+
+
+# --- opening, checked ---------------------------------------------------------------------
+
+
+class _Damaged(Exception):
+    """The log at hand is damaged; ``connection`` (if any) is still open on it."""
+
+    def __init__(self, reason: str, connection: sqlite3.Connection | None) -> None:
+        super().__init__(reason)
+        self.reason = reason
+        self.connection = connection
+
+    def as_error(self, path: Path) -> LogDamagedError:
+        if self.connection is not None:
+            self.connection.close()
+        return LogDamagedError(
+            f"the compass log {path} is damaged ({self.reason})",
+            path=path,
+            reason=self.reason,
+            code="SQLITE_CORRUPT",
+            action="read",
+        )
+
+
+def _sqlite_words(error: BaseException) -> str:
+    """SQLite's own words for a failure (the translated error keeps them as its cause)."""
+    return str(error.__cause__ or error) if isinstance(error, LogError) else str(error)
+
+
+def _why_read_only(folder: Path, path: Path, error: BaseException | None = None) -> str:
+    """Why the log cannot be written, in words."""
+    try:
+        if os.statvfs(folder).f_flag & os.ST_RDONLY:
+            return "it is on a read-only disk or file system"
+    except (AttributeError, OSError):
+        pass
+    if not os.access(folder, os.W_OK):
+        return (
+            f"its folder {folder} does not let this user create files, "
+            "and the log needs its -wal and -shm journal files beside it"
+        )
+    if path.exists() and not os.access(path, os.W_OK):
+        return "the file does not let this user write to it"
+    return _sqlite_words(error) if error is not None else "it cannot be written"
+
+
+def _check_writable(folder: Path, path: Path) -> None:
+    """Refuse a log that cannot be written before anything is opened, with the reason."""
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        if error.errno == errno.EROFS:
+            raise LogReadOnlyError.at_open(path, "it is on a read-only disk or file system") from None
+        if error.errno in (errno.EACCES, errno.EPERM):
+            why = f"its folder {folder} cannot be created ({error.strerror})"
+            raise LogReadOnlyError.at_open(path, why) from None
+        raise
+    if os.name != "posix":
+        return
+    writable = os.access(folder, os.W_OK) and (not path.exists() or os.access(path, os.W_OK))
+    with suppress(OSError):
+        writable = writable and not os.statvfs(folder).f_flag & os.ST_RDONLY
+    if not writable:
+        raise LogReadOnlyError.at_open(path, _why_read_only(folder, path))
+
+
+def _connect(path: Path) -> sqlite3.Connection:
+    """Connect, set the log up, prove it can be written and is sound; _Damaged if it is not."""
+    problem = wal_problem(path)
+    if problem:
+        raise _Damaged(problem, None)  # before SQLite would ignore the journal
+    connection = sqlite3.connect(
+        path, isolation_level=None, check_same_thread=True, timeout=10.0, factory=LogConnection
+    )
+    try:
+        _check_ours(connection, path)  # before anything is written to someone else's file
+        try:
+            connection.execute("PRAGMA foreign_keys = ON")
+            connection.execute("PRAGMA journal_mode = WAL")
+            connection.execute("PRAGMA synchronous = FULL")
+            # a write lock: proves the log and its journal files can be written
+            connection.execute("BEGIN IMMEDIATE")
+            connection.execute("ROLLBACK")
+        except sqlite3.Error as error:
+            if is_damage(error):
+                raise
+            if error_code(error) in ("SQLITE_READONLY", "SQLITE_CANTOPEN", "SQLITE_PERM"):
+                raise LogReadOnlyError.at_open(
+                    path, _why_read_only(path.parent, path, error)
+                ) from error
+            raise
+        problem = quick_check(connection)
+        if problem:
+            raise _Damaged(problem, connection)
+        migrate(connection)
+    except _Damaged:
+        raise
+    except sqlite3.Error as error:
+        if is_damage(error):
+            raise _Damaged(_sqlite_words(error), connection) from error
+        connection.close()
+        raise
+    except BaseException:
+        connection.close()
+        raise
+    return connection
+
+
+def _check_ours(connection: sqlite3.Connection, path: Path) -> None:
+    """ForeignDatabaseError if the file is someone else's SQLite database (tables, no schema version).
+
+    Refused rather than set aside: it is not damaged, and it is not ours to move.
+    """
+    tables = [
+        row[0]
+        for row in connection.execute(
+            "SELECT name FROM sqlite_master WHERE type = 'table' AND name NOT LIKE 'sqlite_%'"
+        )
+    ]
+    (version,) = connection.execute("PRAGMA user_version").fetchone()
+    if version == 0 and tables:
+        raise ForeignDatabaseError(
+            f"the file {path} is an SQLite database but not a compass log (it has the "
+            f"tables {', '.join(sorted(tables)[:5])}); move it out of {path.parent} or start "
+            "with --data-dir on another folder",
+            path=path,
+            reason="the file is another program's database",
+            code="",
+            action="read",
+        )
+
+
+def _set_aside(path: Path, damage: _Damaged) -> RecoveryReport:
+    """Rename the damaged files (SQLite still has them open), then close SQLite's connection.
+
+    Renaming first means that SQLite, closing, finds no journal under the old
+    name to delete: the set-aside journal stays whole.
+    """
+    try:
+        try:
+            return set_aside(path, damage.reason)
+        finally:
+            if damage.connection is not None:
+                damage.connection.close()
+    except OSError as error:
+        raise LogDamagedError(
+            f"the compass log {path} is damaged ({damage.reason}) and could not be set aside "
+            f"({error.strerror}); move it and its -wal and -shm out of {path.parent}, then start again",
+            path=path,
+            reason=damage.reason,
+            code="SQLITE_CORRUPT",
+            action="read",
+        ) from None

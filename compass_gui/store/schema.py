@@ -7,7 +7,9 @@ rather than misread.
 
 from __future__ import annotations
 
+import json
 import sqlite3
+from collections.abc import Callable
 
 MIGRATIONS: tuple[str, ...] = (
     # 1: the first compass log
@@ -83,6 +85,10 @@ MIGRATIONS: tuple[str, ...] = (
         value TEXT NOT NULL
     );
     """,
+    # 2: every card keeps the tables it was issued with (core.card_check), filled in below
+    """
+    ALTER TABLE card ADD COLUMN seal TEXT;
+    """,
 )
 
 SCHEMA_VERSION = len(MIGRATIONS)
@@ -101,8 +107,39 @@ def migrate(connection: sqlite3.Connection) -> int:
             f"this program knows {SCHEMA_VERSION}); update the program to open it"
         )
     for number in range(version + 1, SCHEMA_VERSION + 1):
-        # executescript commits first; the migration and its version then go together
-        connection.executescript(
-            f"BEGIN IMMEDIATE;\n{MIGRATIONS[number - 1]}\nPRAGMA user_version = {number};\nCOMMIT;"
-        )
+        # the migration, its data and its version go together or not at all
+        connection.execute("BEGIN IMMEDIATE")
+        try:
+            for statement in _statements(MIGRATIONS[number - 1]):
+                connection.execute(statement)
+            _DATA_STEPS.get(number, lambda _: None)(connection)
+            connection.execute(f"PRAGMA user_version = {number}")
+        except BaseException:
+            connection.execute("ROLLBACK")
+            raise
+        connection.execute("COMMIT")
     return int(version)
+
+
+def _statements(script: str) -> list[str]:
+    """The statements of a migration (ours hold no semicolons inside literals)."""
+    return [part.strip() for part in script.split(";") if part.strip()]
+
+
+def _seal_cards(connection: sqlite3.Connection) -> None:
+    """Cards stored before version 2 get the tables their coefficients give now."""
+    from compass_gui.core.card_check import card_seal
+    from compass_gui.core.coefficients import ExactCoefficients
+
+    rows = connection.execute(
+        "SELECT id, coef_a, coef_b, coef_c, coef_d, coef_e FROM card WHERE seal IS NULL"
+    ).fetchall()
+    for card_id, *values in rows:
+        try:
+            seal = json.dumps(card_seal(ExactCoefficients(*values)))
+        except ValueError:
+            continue  # unreadable already: left unsealed, refused when shown
+        connection.execute("UPDATE card SET seal = ? WHERE id = ?", (seal, card_id))
+
+
+_DATA_STEPS: dict[int, Callable[[sqlite3.Connection], None]] = {2: _seal_cards}

@@ -101,6 +101,17 @@ UPDATE_TOLERANCE_DEG = Setting(
     minimum=0.1,
     maximum=5.0,
 )
+PROVISIONAL_VALIDITY_DAYS = Setting(
+    "provisional_validity_days",
+    int,
+    0,
+    QT_TRANSLATE_NOOP(
+        _C,
+        "An update that leaves the compass out of tolerance: valid this many days (0: the card's own expiry)",
+    ),
+    minimum=0,
+    maximum=365,
+)
 OBSERVER = Setting(
     "observer", str, "", QT_TRANSLATE_NOOP(_C, "Observer's or adjuster's name, put on new cards")
 )
@@ -134,6 +145,7 @@ ALL_SETTINGS: tuple[Setting[Any], ...] = (
     RESIDUAL_TOLERANCE_DEG,
     UPDATE_TOLERANCE_DEG,
     VALIDITY_DAYS,
+    PROVISIONAL_VALIDITY_DAYS,
     OBSERVER,
     PALETTE,
     PAPER,

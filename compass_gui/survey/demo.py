@@ -13,6 +13,7 @@ import math
 
 import numpy as np
 
+from compass_gui.core.model import DeviationModel
 from compass_gui.core.records import (
     Card,
     Compass,
@@ -63,7 +64,9 @@ def seed_demo(log: CompassLog, today: dt.date | None = None) -> Vessel:
         storm = ship.with_correctors(
             dP=math.radians(1.7) * ship.lam * ship.H, dQ=math.radians(-1.2) * ship.lam * ship.H
         )
-        second = _update(log, compass, first, storm, today - dt.timedelta(days=340), 63.0, rng)
+        second = _update(
+            log, compass, first, storm, today - dt.timedelta(days=340), 63.0, rng, restored=ship
+        )
         drift = ship.with_correctors(dP=math.radians(0.3) * ship.lam * ship.H)
         _update(log, compass, second, drift, today - dt.timedelta(days=25), 244.0, rng)
     return vessel
@@ -144,7 +147,10 @@ def _update(
     day: dt.date,
     heading: float,
     rng: np.random.Generator,
+    *,
+    restored: Ship | None = None,
 ) -> Card:
+    """A single-heading update on ``ship``; beyond tolerance the correctors bring it back to ``restored``."""
     started = dt.datetime.combine(day, dt.time(6, 40))
     survey = log.add_survey(
         Survey(
@@ -177,7 +183,27 @@ def _update(
     )
     assert card.lam is not None
     result = single_heading_update(card.coefficients, card.lam, heading, deviation, force, shore)
-    adjusted = not result.within_tolerance
+    adjusted = not result.within_tolerance and restored is not None
+    check_heading = check_deviation = confirmed = None
+    if adjusted:
+        assert restored is not None
+        check_heading = (heading + 90.0) % 360.0
+        check = restored.readings_by_compass(
+            np.array([check_heading]), deviation_noise_deg=0.1, rng=rng
+        )
+        check_deviation = round(float(check.deviation_deg[0]), 1)
+        expected = float(DeviationModel(card.coefficients).deviation_by_compass(check_heading)[0])
+        confirmed = abs(check_deviation - expected) <= max(result.tolerance_deg, 2.0 * result.M_deg)
+        log.add_observation(
+            LogObservation(
+                survey.id,
+                "check",
+                started + dt.timedelta(minutes=10),
+                check_heading,
+                check_deviation,
+                "gyro",
+            )
+        )
     record = UpdateRecord(
         heading,
         deviation,
@@ -189,24 +215,26 @@ def _update(
         result.delta_C_deg,
         adjusted,
         "transit",
+        check_heading,
+        check_deviation,
+        result.table_change_deg,
+        result.tolerance_deg,
+        confirmed,
     )
     return log.add_card(
         Card(
             compass_id=compass.id,
             issued=day,
             kind="update",
-            coefficients=card.coefficients,
+            coefficients=card.coefficients if record.verdict != "not_adjusted" else result.measured,
             lam=card.lam,
             correctors=card.correctors,
             observer="Second officer (demo)",
             place="Leading line, port approach",
-            valid_until=day + dt.timedelta(days=365),
-            notes=(
-                "B and C restored with the corrector magnets; "
-                if adjusted
-                else "Within tolerance, no adjustment; "
-            )
-            + "the card's validity is extended.",
+            valid_until=day + dt.timedelta(days=365)
+            if record.extends_validity
+            else card.valid_until,
+            notes=f"{record.describe()} Demonstration data.",
             previous_id=card.id,
             survey_id=survey.id,
             update=record,

@@ -12,7 +12,8 @@ import datetime as dt
 from collections.abc import Sequence
 from typing import Any, ClassVar
 
-from compass_gui.core.errors import InputError
+from compass_gui.core.card_check import check_card
+from compass_gui.core.errors import CompassError, InputError
 from compass_gui.core.records import (
     Card,
     Compass,
@@ -23,6 +24,7 @@ from compass_gui.core.records import (
     shore_values,
 )
 from compass_gui.core.swing import Observation
+from compass_gui.store import StoreError
 from compass_gui.store.log import CompassLog
 from compass_gui.store.settings import OBSERVER, VALIDITY_DAYS
 from compass_gui.survey.entries import EntryCheck, ObservationEntry, Readings, parse_readings
@@ -32,6 +34,18 @@ __all__ = ["FlowError", "SurveyFlow"]
 
 class FlowError(RuntimeError):
     """The procedure cannot start or go on (a message for the user)."""
+
+
+def usable_card(log: CompassLog, compass_id: int) -> tuple[Card | None, str]:
+    """The card in force if it passes its check, and why not ('' if it does or there is none)."""
+    card = log.current_card(compass_id)
+    if card is None:
+        return None, ""
+    try:
+        check_card(card, f"the card in force (of {card.issued.isoformat()})")
+    except CompassError as error:
+        return None, str(error)
+    return card, ""
 
 
 class SurveyFlow:
@@ -48,8 +62,9 @@ class SurveyFlow:
         self.state.setdefault("fields", {})
         self.compass: Compass = log.compass(survey.compass_id)  # type: ignore[arg-type]
         self.vessel: Vessel = log.vessel(self.compass.vessel_id)  # type: ignore[arg-type]
-        self.card: Card | None = log.current_card(self.compass.id)  # type: ignore[arg-type]
+        self.card: Card | None = usable_card(log, self.compass.id)[0]  # type: ignore[arg-type]
         self._now = now
+        self.unsaved = ""  # why the typed state is not in the log yet ('' when it is)
 
     # --- starting and resuming -------------------------------------------------------
 
@@ -148,10 +163,24 @@ class SurveyFlow:
         return previous
 
     def save(self) -> None:
+        """Write the state; if the log cannot be written, keep it here and try again at the next save.
+
+        A keystroke never fails: what was typed stays in :attr:`state` (and on
+        screen), :attr:`unsaved` says why it is not on disk yet, and the next
+        save writes all of it.
+        """
         fields = self.state.get("fields", {})
-        self.log.save_survey_state(
-            self.survey.id, self.state, place=fields.get("place"), observer=fields.get("observer")
-        )  # type: ignore[arg-type]
+        try:
+            self.log.save_survey_state(
+                self.survey.id,
+                self.state,
+                place=fields.get("place"),
+                observer=fields.get("observer"),
+            )  # type: ignore[arg-type]
+        except StoreError as error:
+            self.unsaved = str(error)
+        else:
+            self.unsaved = ""
 
     def field(self, name: str, default: str = "") -> str:
         return str(self.state["fields"].get(name, default))

@@ -344,6 +344,8 @@ class FullCompensationFlow(SurveyFlow):
         if lam is None and self.card is not None and self.card.lam is not None:
             lam = self.card.lam
             note += f"; λ {lam:.4f} carried over from the card of {self.card.issued.isoformat()} (no deflector readings)"
+        elif lam is None:
+            note += "; no λ (the deflector was not read): single-heading updates need it, determine it with the deflector"
         extra = self.field("notes").strip()
         return Card(
             compass_id=self.compass.id,

@@ -15,18 +15,20 @@ from dataclasses import replace
 import numpy as np
 
 from compass_gui.core.errors import CompassError, InputError
-from compass_gui.core.model import DeviationModel
+from compass_gui.core.model import DeviationModel, largest_difference
 from compass_gui.core.records import Card
 from compass_gui.core.shielding import LambdaFit, fit_lambda
 from compass_gui.core.swing import Observation
 from compass_gui.store.log import CompassLog
 from compass_gui.survey.entries import EntryCheck, read_entry
-from compass_gui.survey.flow import SurveyFlow
+from compass_gui.survey.flow import SurveyFlow, usable_card
 
-__all__ = ["SHIP_HEADINGS_NEEDED", "LambdaFlow"]
+__all__ = ["JOINT_FIT_HEADINGS", "SHIP_HEADINGS_NEEDED", "LambdaFlow"]
 
 SHIP_HEADINGS_NEEDED = 8
+JOINT_FIT_HEADINGS = 5  # deviations on this many headings fix the curve, and λ with it
 _FORCE_MISS_REL = 0.05
+_CARD_MISS_DEG = 0.5
 
 
 class LambdaFlow(SurveyFlow):
@@ -35,7 +37,10 @@ class LambdaFlow(SurveyFlow):
 
     @classmethod
     def requirements(cls, log: CompassLog, compass_id: int) -> str:
-        if log.current_card(compass_id) is None:
+        card, damaged = usable_card(log, compass_id)
+        if damaged:
+            return damaged
+        if card is None:
             return "this compass has no card yet: λ is stored on the card, so start with a full compensation"
         return ""
 
@@ -121,11 +126,37 @@ class LambdaFlow(SurveyFlow):
             self.add_ship()
 
     def result(self) -> LambdaFit:
+        """λ from what was measured.
+
+        With deviations observed on five or more headings, the joint fit of
+        those deviations and forces gives λ (and the curve) from the readings
+        alone; a stale card cannot spoil it. Otherwise the card predicts the
+        deviation where it was not observed.
+        """
         assert self.card is not None
         shore = self.shore_readings()
         if shore is None:
             raise InputError("shore", "no shore reading")
-        return fit_lambda(self.ship_observations(), list(shore.values), self.card.coefficients)
+        observations = self.ship_observations()
+        observed = [o for o in observations if o.deviation_deg is not None]
+        if len({round(o.compass_deg, 3) for o in observed}) < JOINT_FIT_HEADINGS:
+            return fit_lambda(observations, list(shore.values), self.card.coefficients)
+        fit = fit_lambda(observed, list(shore.values))
+        notes = list(fit.warnings)
+        left_out = len(observations) - len(observed)
+        if left_out:
+            notes.append(
+                f"{left_out} reading(s) without a deviation were left out: λ comes from the "
+                f"{len(observed)} with their deviations"
+            )
+        miss, where = largest_difference(fit.coefficients, self.card.coefficients)
+        if abs(miss) > _CARD_MISS_DEG:
+            notes.append(
+                f"the deviations observed depart from the card by up to {abs(miss):.1f}° near "
+                f"{where:03.0f}°: the card may be out of date (λ does not depend on it; a "
+                "single-heading update or a swing will show it)"
+            )
+        return replace(fit, warnings=tuple(notes))
 
     def new_card(self) -> Card:
         assert self.card is not None
@@ -151,6 +182,7 @@ class LambdaFlow(SurveyFlow):
             previous_id=self.card.id,
             survey_id=self.survey.id,
             update=None,
+            seal=(),  # a new card: the log seals it with its own tables
         )
 
     def spread(self) -> float | None:

@@ -5,9 +5,11 @@ port — the officer enters the compass heading, the deviation from its
 source, the deflector reading aboard and the shore reading. The flow finds
 B, C, ΔB, ΔC with their errors and decides: within tolerance the card stays
 and its validity is extended; beyond it, the correctors are moved by ΔB, ΔC
-(or, if they cannot be, a new table is issued with B and C as found). An
-optional check observation confirms the restoration. The result is a new
-card marked "updated on one heading".
+(or, if they cannot be, a new table is issued with B and C as found and the
+card says the compass needs adjusting). Validity is extended only when the
+compass is known to be within tolerance: found so, or restored and confirmed
+by a check observation. The result is a new card marked "updated on one
+heading".
 """
 
 from __future__ import annotations
@@ -22,7 +24,7 @@ from compass_gui.core.model import DeviationModel
 from compass_gui.core.records import Card, UpdateRecord
 from compass_gui.core.single import UpdateResult, single_heading_update
 from compass_gui.store.log import CompassLog
-from compass_gui.store.settings import UPDATE_TOLERANCE_DEG
+from compass_gui.store.settings import PROVISIONAL_VALIDITY_DAYS, UPDATE_TOLERANCE_DEG
 from compass_gui.survey.correctors import Advice, advice
 from compass_gui.survey.entries import (
     SOURCE_FIELDS,
@@ -31,7 +33,7 @@ from compass_gui.survey.entries import (
     parse_readings,
     read_entry,
 )
-from compass_gui.survey.flow import SurveyFlow
+from compass_gui.survey.flow import SurveyFlow, usable_card
 
 __all__ = ["ERROR_FIELDS", "UpdateFlow"]
 
@@ -45,7 +47,9 @@ class UpdateFlow(SurveyFlow):
 
     @classmethod
     def requirements(cls, log: CompassLog, compass_id: int) -> str:
-        card = log.current_card(compass_id)
+        card, damaged = usable_card(log, compass_id)
+        if damaged:
+            return damaged
         if card is None:
             return "this compass has no card yet: a single-heading update restores a card's B and C, so start with a full compensation"
         if card.lam is None:
@@ -274,14 +278,13 @@ class UpdateFlow(SurveyFlow):
 
     # --- the new card ----------------------------------------------------------------------------
 
-    def new_card(self) -> Card:
-        assert self.card is not None
+    def update_record(self) -> UpdateRecord:
+        """What the update found and did, as the new card records it."""
         result = self.result()
         compass, deviation, force, shore = self._update_observation()
         checks = self.observations("check")
         check = checks[-1] if checks else None
-        source = self.observations("update")[-1].source
-        record = UpdateRecord(
+        return UpdateRecord(
             compass,
             deviation,
             force,
@@ -291,23 +294,38 @@ class UpdateFlow(SurveyFlow):
             result.delta_B_deg,
             result.delta_C_deg,
             self.adjusted(),
-            source,
+            self.observations("update")[-1].source,
             check.compass_deg if check else None,
             check.deviation_deg if check else None,
+            result.table_change_deg,
+            result.tolerance_deg,
+            self.check_confirms(),
         )
-        if result.within_tolerance:
-            note = f"Within tolerance (the card is off by at most {result.table_change_deg:.1f}°): no adjustment."
-        elif self.adjusted():
-            note = f"B and C restored with the correctors (ΔB {result.delta_B_deg:+.1f}°, ΔC {result.delta_C_deg:+.1f}°)."
-        else:
-            note = "The correctors were not moved: the new table has B and C as found."
-        confirmed = self.check_confirms()
-        if confirmed is not None:
-            note += " Check observation " + (
-                "confirms the card." if confirmed else "does NOT confirm the card: swing the ship."
-            )
+
+    def valid_until(self, record: UpdateRecord) -> dt.date | None:
+        """Extended only for a compass known to be within tolerance; otherwise never beyond the card's expiry."""
+        assert self.card is not None
+        if record.extends_validity:
+            return self.today + dt.timedelta(days=self.validity_days)
+        provisional = self.log.setting(PROVISIONAL_VALIDITY_DAYS)
+        previous = self.card.valid_until
+        if provisional <= 0:
+            return previous
+        short = self.today + dt.timedelta(days=provisional)
+        return min(short, previous) if previous is not None else short
+
+    def new_card(self) -> Card:
+        assert self.card is not None
+        record = self.update_record()
+        valid_until = self.valid_until(record)
         number = len(self.log.cards(self.compass.id))  # type: ignore[arg-type]
-        note += f" Updated on one heading from card {number} of {self.card.issued.isoformat()}; validity extended."
+        note = f"{record.describe()} Updated on one heading from card {number} of {self.card.issued.isoformat()}"
+        if record.extends_validity:
+            note += "; validity extended."
+        elif valid_until is not None:
+            note += f"; valid until {valid_until.isoformat()} as the card it updates."
+        else:
+            note += "."
         extra = self.field("notes").strip()
         return replace(
             self.card,
@@ -317,11 +335,12 @@ class UpdateFlow(SurveyFlow):
             coefficients=self.resulting_card_coefficients(),
             observer=self.field("observer").strip(),
             place=self.field("place").strip(),
-            valid_until=self.today + dt.timedelta(days=self.validity_days),
+            valid_until=valid_until,
             notes=f"{note} {extra}".strip(),
             previous_id=self.card.id,
             survey_id=self.survey.id,
             update=record,
+            seal=(),  # a new card: the log seals it with its own tables
         )
 
     def summary_numbers(self) -> dict[str, float]:

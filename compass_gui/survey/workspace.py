@@ -16,9 +16,12 @@ from pathlib import Path
 from typing import Any
 
 from compass_gui.core.angles import format_deviation, format_heading
+from compass_gui.core.card_check import check_card
 from compass_gui.core.documents import (
     SURVEY_FORMAT,
+    CardDocument,
     Field,
+    SurveyDocument,
     card_from_document,
     loads,
     survey_from_document,
@@ -28,7 +31,10 @@ from compass_gui.core.history import CardHistory, card_history
 from compass_gui.core.model import DeviationModel
 from compass_gui.core.records import Card, Compass, Survey, Vessel, check_imo
 from compass_gui.core.swing import Observation
+from compass_gui.store import StoreError
+from compass_gui.store.backups import BackupInfo
 from compass_gui.store.log import CompassLog, RecordCount
+from compass_gui.store.recovery import RecoveryReport
 from compass_gui.store.settings import (
     ANGLE_FORMAT,
     CARD_AGE_LIMIT_DAYS,
@@ -36,17 +42,22 @@ from compass_gui.store.settings import (
     RESIDUAL_TOLERANCE_DEG,
     TABLE_STEP,
 )
+from compass_gui.survey.state_check import checked_state
 
 __all__ = [
     "CardContext",
     "open_workspace",
+    "read_import",
     "CompassNode",
     "DisplayOptions",
+    "ImportDocument",
     "ImportResult",
     "VesselNode",
     "Workspace",
     "display_options",
     "write_json_atomically",
+    "BackupInfo",
+    "RecoveryReport",
 ]
 
 _MAX_IMPORT_BYTES = 5_000_000
@@ -88,6 +99,47 @@ class ImportResult:
     compass: Compass
     card: Card | None = None
     survey: Survey | None = None
+    note: str = ""  # what the user should know about how it came in
+
+
+@dataclass(frozen=True)
+class ImportDocument:
+    """A card or survey file read and checked, not yet in the log."""
+
+    name: str  # the file's name, for messages
+    document: CardDocument | SurveyDocument
+    size: int
+
+
+LARGE_IMPORT_BYTES = 200_000  # read off the GUI thread, with progress, above this
+
+
+def read_import(path: Path | str) -> ImportDocument:
+    """Read and check a card or survey file (no log needed: safe off the GUI thread).
+
+    InputError, naming the file, if it is not a card or a survey we can take.
+    """
+    path = Path(path)
+    try:
+        size = path.stat().st_size
+        if size > _MAX_IMPORT_BYTES:
+            raise InputError(path.name, "is too large to be a card or a survey")
+        raw = path.read_bytes()
+    except OSError as error:
+        raise InputError(path.name, f"cannot be read ({error.strerror})") from None
+    try:
+        data = loads(raw)
+        if not isinstance(data, dict):
+            raise InputError("", "expected a card or a survey (a JSON object)")
+        doc = Field(data)
+        if data.get("format") == SURVEY_FORMAT:
+            document: CardDocument | SurveyDocument = survey_from_document(doc)
+        else:
+            document = card_from_document(doc)
+            check_card(document.card)
+    except CompassError as error:
+        raise InputError(path.name, str(error)) from None
+    return ImportDocument(path.name, document, size)
 
 
 def open_workspace(folder: Path | str, today: dt.date | None = None) -> Workspace:
@@ -104,7 +156,10 @@ def open_workspace(folder: Path | str, today: dt.date | None = None) -> Workspac
             with log.transaction():
                 seed_demo(log, today)
                 log.mark_initialised()
-        return Workspace(log, today)
+        workspace = Workspace(log, today)
+        if not log.created and log.recovery is None:
+            workspace.back_up_at_start()
+        return workspace
     except BaseException:
         log.close()
         raise
@@ -129,6 +184,8 @@ def write_json_atomically(path: Path, document: dict[str, Any]) -> None:
 class Workspace:
     """The compass log as the main window sees it."""
 
+    start_backup_problem: str = ""  # why the backup at start failed, in words ('' if it did not)
+
     def __init__(self, log: CompassLog, today: dt.date | None = None) -> None:
         self.log = log
         self._today = today
@@ -136,6 +193,40 @@ class Workspace:
     @property
     def today(self) -> dt.date:
         return self._today or dt.date.today()
+
+    # --- backups and recovery ----------------------------------------------------------
+
+    @property
+    def recovery(self) -> RecoveryReport | None:
+        """What was done with a damaged log at start (set aside, a fresh one begun), if anything."""
+        return self.log.recovery
+
+    def back_up_at_start(self) -> None:
+        """Back the log up as the program starts; a failure is kept to be told, never fatal."""
+        try:
+            self.log.backup()
+        except (StoreError, OSError) as error:
+            self.start_backup_problem = f"No backup was made at start: {error}"
+
+    def backup(self) -> BackupInfo:
+        """Back the log up now (checked; the last ten are kept)."""
+        return self.log.backup()
+
+    def backups(self) -> list[BackupInfo]:
+        """The backups, newest first: when, how large, how many cards."""
+        return self.log.backups()
+
+    def latest_backup(self) -> BackupInfo | None:
+        """The newest backup that can be read, if any."""
+        return next((b for b in self.backups() if b.usable), None)
+
+    def restore_backup(self, backup: BackupInfo | Path) -> BackupInfo | None:
+        """Replace the log's content with ``backup``; the log as it was is backed up first.
+
+        Returns that safety backup (restoring it undoes this), or None if the
+        log held nothing. StoreError (nothing changed) if the backup is damaged.
+        """
+        return self.log.restore(backup)
 
     # --- the navigator ---------------------------------------------------------------
 
@@ -157,6 +248,8 @@ class Workspace:
         vessel = self.log.vessel(compass.vessel_id)  # type: ignore[arg-type]
         cards = self.log.cards(compass.id)  # type: ignore[arg-type]
         index = next(i for i, c in enumerate(cards) if c.id == card.id)
+        # refused here, before any view shows it or a printer prints it
+        check_card(card, f"card {index + 1} of {card.issued.isoformat()} ({compass.label})")
         current = self.log.current_card(compass.id)  # type: ignore[arg-type]
         return CardContext(
             vessel,
@@ -227,37 +320,47 @@ class Workspace:
 
     def import_file(self, path: Path | str) -> ImportResult:
         """Import a card or survey file; InputError (nothing changed) if it is not one."""
-        path = Path(path)
+        return self.store_import(read_import(path))
+
+    def store_import(self, read: ImportDocument) -> ImportResult:
+        """Add what :func:`read_import` read, in one transaction (on the thread that owns the log).
+
+        The same card or survey twice is refused (nothing added); an open
+        survey whose saved state a wizard could not resume comes in as ended.
+        """
+        document, name = read.document, read.name
+        known = self.log.already_imported(document)
+        if known is not None:
+            what = "card" if isinstance(document, CardDocument) else "survey"
+            raise InputError(name, f"this {what} is already in the compass log; nothing was added")
         try:
-            size = path.stat().st_size
-            if size > _MAX_IMPORT_BYTES:
-                raise InputError(path.name, "is too large to be a card or a survey")
-            raw = path.read_bytes()
-        except OSError as error:
-            raise InputError(path.name, f"cannot be read ({error.strerror})") from None
-        try:
-            data = loads(raw)
-            if not isinstance(data, dict):
-                raise InputError("", "expected a card or a survey (a JSON object)")
-            doc = Field(data)
-            if data.get("format") == SURVEY_FORMAT:
-                survey_doc = survey_from_document(doc)
-                survey = self.log.import_survey(survey_doc)
-                compass = self.log.compass(survey.compass_id)  # type: ignore[arg-type]
-                return ImportResult(
-                    "survey", self.log.vessel(compass.vessel_id), compass, survey=survey
-                )  # type: ignore[arg-type]
-            card_doc = card_from_document(doc)
-            card = self.log.import_card(card_doc)
-            compass = self.log.compass(card.compass_id)  # type: ignore[arg-type]
-            return ImportResult("card", self.log.vessel(compass.vessel_id), compass, card=card)  # type: ignore[arg-type]
-        except InputError as error:
-            raise InputError(path.name, str(error)) from None
+            if isinstance(document, CardDocument):
+                card = self.log.import_card(document)
+                compass = self.log.compass(card.compass_id)  # type: ignore[arg-type]
+                return ImportResult("card", self.log.vessel(compass.vessel_id), compass, card=card)  # type: ignore[arg-type]
+            note = ""
+            if document.survey.status == "open":
+                state, note = checked_state(document.survey.kind, document.survey.state)
+                survey = replace(document.survey, state=state)
+                if note:
+                    survey = replace(survey, status="abandoned")
+                    note = f"it cannot be resumed here, so it was imported as ended: {note}"
+                document = replace(document, survey=survey)
+            survey = self.log.import_survey(document)
+            compass = self.log.compass(survey.compass_id)  # type: ignore[arg-type]
+            return ImportResult(
+                "survey", self.log.vessel(compass.vessel_id), compass, survey=survey, note=note
+            )  # type: ignore[arg-type]
         except CompassError as error:
-            raise InputError(path.name, str(error)) from None
+            raise InputError(name, str(error)) from None
+
+    def card_document(self, card_id: int) -> dict[str, Any]:
+        """The card as a document to print or export, checked first (DamagedCardError)."""
+        self.card_context(card_id)
+        return self.log.export_card(card_id)
 
     def export_card(self, card_id: int, path: Path | str) -> None:
-        write_json_atomically(Path(path), self.log.export_card(card_id))
+        write_json_atomically(Path(path), self.card_document(card_id))
 
     def export_survey(self, survey_id: int, path: Path | str) -> None:
         write_json_atomically(Path(path), self.log.export_survey(survey_id))

@@ -91,6 +91,7 @@ class AccuracyView(QWidget):
         buttons.addWidget(self.pdf_button)
         form.addRow(buttons)
         self.result = QLabel()
+        self.result.setTextFormat(Qt.TextFormat.PlainText)  # a failure's message is shown as is
         self.result.setWordWrap(True)
         side = QVBoxLayout()
         side.addLayout(form)

@@ -95,6 +95,9 @@ class CardView(QWidget):
         )
         self.empty.setAlignment(Qt.AlignmentFlag.AlignCenter)
         self.empty.setWordWrap(True)
+        # names, places and notes come from people and files: shown as typed, never as markup
+        for plain in (self.title, self.subtitle, self.validity, self.empty):
+            plain.setTextFormat(Qt.TextFormat.PlainText)
 
         self.coefficients = QTableWidget(len(COEFFICIENT_NAMES), 2)
         self.coefficients.setHorizontalHeaderLabels([self.tr("Exact"), self.tr("Harmonics")])
@@ -136,12 +139,14 @@ class CardView(QWidget):
         ):
             value = QLabel()
             value.setWordWrap(True)
+            value.setTextFormat(Qt.TextFormat.PlainText)
             self.corrector_labels[key] = value
             self.corrector_form.addRow(label, value)
 
         self.update_box = QGroupBox(self.tr("Single-heading update"))
         self.update_text = QLabel()
         self.update_text.setWordWrap(True)
+        self.update_text.setTextFormat(Qt.TextFormat.PlainText)
         QVBoxLayout(self.update_box).addWidget(self.update_text)
 
         left = QWidget()
@@ -234,7 +239,11 @@ class CardView(QWidget):
                 item = QTableWidgetItem(options.deviation(value, 2))
                 item.setTextAlignment(Qt.AlignmentFlag.AlignCenter)
                 self.coefficients.setItem(row, column, item)
-        self.lam.setText(f"{card.lam:.4f}" if card.lam is not None else self.tr("not determined"))
+        self.lam.setText(
+            f"{card.lam:.4f}"
+            if card.lam is not None
+            else self.tr("not determined (needed for single-heading updates)")
+        )
         k = ShieldingConstants.from_coefficients(card.coefficients).as_dict()
         self.constants.setText(
             f"M {k['M']:+.2f}°, N {k['N']:.4f}, U {k['U']:+.2f}°, V {k['V']:.4f}"
@@ -307,6 +316,24 @@ class CardView(QWidget):
                     )
                 )
                 warn = True
+            if card.update is not None and not card.update.extends_validity:
+                texts.append(
+                    self.tr("The update did not extend the validity: see below.")
+                    if card.update.verdict != "not_adjusted"
+                    else self.tr(
+                        "The compass needs adjusting: the update found the card off by up to {off} (tolerance {tol}); the validity is not extended."
+                    ).format(
+                        off=options.deviation(card.update.off_by_deg).lstrip("+"),
+                        tol=f"{card.update.tolerance:g}°",
+                    )
+                )
+                warn = True
+        if card.lam is None:
+            texts.append(
+                self.tr(
+                    "No λ on this card: a single-heading update needs it. Determine it with the deflector (Compass → λ from the deflector)."
+                )
+            )
         if card.notes and card.kind != "update":
             texts.append(card.notes)
         self.validity.setText(" ".join(texts))
@@ -336,6 +363,25 @@ class CardView(QWidget):
         self.update_box.setVisible(update is not None)
         if update is None:
             return
+        off = options.deviation(update.off_by_deg).lstrip("+")
+        tolerance = f"{update.tolerance:g}°"
+        verdicts = {
+            "within": self.tr(
+                "Within tolerance: the card was off by at most {off} (tolerance {tol}); no adjustment. The card's validity is extended."
+            ),
+            "restored": self.tr(
+                "B and C were restored with the corrector magnets and a check observation confirms the card; its validity is extended."
+            ),
+            "unchecked": self.tr(
+                "B and C were restored with the corrector magnets, but no check observation confirms it: the validity is NOT extended. Confirm with a check observation on another heading."
+            ),
+            "not_adjusted": self.tr(
+                "⚠ The compass needs adjusting: the card in force was off by up to {off} (tolerance {tol}). The correctors were not moved; this table has B and C as found. The validity is NOT extended."
+            ),
+            "check_failed": self.tr(
+                "⚠ The check observation does not confirm the card: swing the ship. The validity is NOT extended."
+            ),
+        }
         lines = [
             self.tr(
                 "On compass heading {heading}: deviation {deviation}, deflector {force:.1f} (ashore {shore:.1f})."
@@ -351,18 +397,20 @@ class CardView(QWidget):
                 db=options.deviation(update.delta_B_deg, 2),
                 dc=options.deviation(update.delta_C_deg, 2),
             ),
-            self.tr(
-                "B and C were restored with the corrector magnets; the card's validity is extended."
-            )
-            if update.adjusted
-            else self.tr("Within tolerance: no adjustment; the card's validity is extended."),
+            verdicts[update.verdict].format(off=off, tol=tolerance),
         ]
         self.update_text.setText("\n".join(lines))
+        self.update_text.setProperty("warn", not update.extends_validity)
+        self._restyle(self._palettes.colours)
 
     def _step_picked(self) -> None:
         self.step_changed.emit(int(self.step.currentData()))
 
     def _restyle(self, colours: Colours) -> None:
+        update_warn = bool(self.update_text.property("warn"))
+        self.update_text.setStyleSheet(
+            f"color: {colours.warning}; font-weight: bold;" if update_warn else ""
+        )
         warn = bool(self.validity.property("warn"))
         self.validity.setStyleSheet(
             f"color: {colours.warning if warn else colours.dim_text};"

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QFormLayout, QLabel, QLineEdit, QVBoxLayout, QWidget
 
 from compass_gui.core.angles import parse_heading, parse_signed_angle
@@ -34,6 +35,8 @@ class ConverterWidget(QWidget):
         self.message.setWordWrap(True)
         self.card_label = QLabel()
         self.card_label.setWordWrap(True)
+        for shown in (self.deviation, self.message, self.card_label):
+            shown.setTextFormat(Qt.TextFormat.PlainText)  # errors quote what was typed
         form = QFormLayout()
         form.addRow(self.tr("&Variation:"), self.variation)
         form.addRow(self.tr("&Compass:"), self.compass)

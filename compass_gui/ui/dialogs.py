@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from PySide6.QtCore import QCoreApplication
+from PySide6.QtCore import QCoreApplication, Qt
 from PySide6.QtWidgets import (
     QComboBox,
     QDialog,
@@ -23,6 +23,7 @@ from compass_gui.core.errors import InputError
 from compass_gui.core.records import COMPASS_POSITIONS, check_imo
 from compass_gui.store.log import RecordCount
 from compass_gui.store.settings import ALL_SETTINGS, Setting
+from compass_gui.ui.text import message_box
 
 __all__ = ["CompassDialog", "SettingsDialog", "VesselDialog", "confirm_delete"]
 
@@ -34,6 +35,7 @@ class _FormDialog(QDialog):
         self.form = QFormLayout()
         self.message = QLabel()
         self.message.setObjectName("formMessage")
+        self.message.setTextFormat(Qt.TextFormat.PlainText)  # a problem may quote what was typed
         self.message.setWordWrap(True)
         self.buttons = QDialogButtonBox(
             QDialogButtonBox.StandardButton.Ok | QDialogButtonBox.StandardButton.Cancel
@@ -182,18 +184,23 @@ class SettingsDialog(_FormDialog):
 
 def confirm_delete(parent: QWidget, what: str, count: RecordCount) -> bool:
     """Ask before deleting; say plainly what would go with it. Cancel is the default."""
-    box = QMessageBox(parent)
-    box.setIcon(QMessageBox.Icon.Warning)
-    box.setWindowTitle(parent.tr("Delete"))
     if count.has_records:
-        box.setText(parent.tr("Delete {what} and everything recorded on it?").format(what=what))
-        box.setInformativeText(
+        box = message_box(  # plain text: ``what`` names a vessel or a compass as the user typed it
+            parent,
+            QMessageBox.Icon.Warning,
+            parent.tr("Delete"),
+            parent.tr("Delete {what} and everything recorded on it?").format(what=what),
             parent.tr(
                 "It has {records}. They will be deleted from the compass log for good; export them first to keep a copy."
-            ).format(records=count.describe())
+            ).format(records=count.describe()),
         )
     else:
-        box.setText(parent.tr("Delete {what}?").format(what=what))
+        box = message_box(
+            parent,
+            QMessageBox.Icon.Warning,
+            parent.tr("Delete"),
+            parent.tr("Delete {what}?").format(what=what),
+        )
     delete = box.addButton(parent.tr("Delete"), QMessageBox.ButtonRole.DestructiveRole)
     cancel = box.addButton(QMessageBox.StandardButton.Cancel)
     box.setDefaultButton(cancel)

@@ -6,6 +6,8 @@ the views; files, records and numbers are the workspace's business.
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -26,11 +28,18 @@ from PySide6.QtWidgets import (
 )
 
 from compass_gui import __version__
+from compass_gui.core.card_check import DamagedCardError
 from compass_gui.core.errors import CompassError
 from compass_gui.core.records import Card
 from compass_gui.store import HasRecordsError, RecordNotFoundError, StoreError
 from compass_gui.store.settings import ALL_SETTINGS, PALETTE, PAPER, TABLE_STEP
-from compass_gui.survey.workspace import CardContext, Workspace
+from compass_gui.survey.workspace import (
+    LARGE_IMPORT_BYTES,
+    CardContext,
+    ImportDocument,
+    Workspace,
+    read_import,
+)
 from compass_gui.ui.accuracy_view import AccuracyView
 from compass_gui.ui.card_view import CardView
 from compass_gui.ui.converter_widget import ConverterWidget
@@ -40,11 +49,20 @@ from compass_gui.ui.navigator import Navigator, NavigatorItem
 from compass_gui.ui.palettes import PaletteManager
 from compass_gui.ui.printing import Printing
 from compass_gui.ui.tasks import TaskRunner
+from compass_gui.ui.text import plain_message
 
 if TYPE_CHECKING:
+    from compass_gui.survey.workspace import BackupInfo
     from compass_gui.ui.wizards.common import FlowWizard
 
 __all__ = ["MainWindow"]
+
+
+def _size(path: str) -> int:
+    try:
+        return Path(path).stat().st_size
+    except OSError:
+        return 0  # read_import says why it cannot be read
 
 
 class MainWindow(QMainWindow):
@@ -103,7 +121,9 @@ class MainWindow(QMainWindow):
         self.printing = Printing(self.tasks, lambda: workspace.log.setting(PAPER), self)
         self.printing.done.connect(lambda message: self.statusBar().showMessage(message, 10000))
         self.printing.failed.connect(
-            lambda message: QMessageBox.warning(self, self.tr("Not printed"), message)
+            lambda message: plain_message(
+                self, QMessageBox.Icon.Warning, self.tr("Not printed"), message
+            )
         )
         self.accuracy_view.print_requested.connect(self.print_errors)
         self.accuracy_view.pdf_requested.connect(self.save_errors_pdf)
@@ -158,6 +178,13 @@ class MainWindow(QMainWindow):
                 self.report_pdf_action,
             ]
         )
+        file_menu.addSeparator()
+        self.restore_action = self._action(
+            self.tr("Restore from &backup…"),
+            lambda: self.restore_backup(),
+            tip=self.tr("Put a backup of the compass log back in its place"),
+        )
+        file_menu.addAction(self.restore_action)
         file_menu.addSeparator()
         file_menu.addAction(
             self._action(self.tr("&Quit"), self.close, QKeySequence.StandardKey.Quit)
@@ -261,10 +288,14 @@ class MainWindow(QMainWindow):
             compasses = workspace.log.compasses(item.vessel_id)
             compass_id = compasses[0].id if compasses else None
         context = None
-        if item is not None and item.card_id is not None:
-            context = workspace.card_context(item.card_id)
-        elif compass_id is not None:
-            context = workspace.current_card_context(compass_id)
+        damaged = ""
+        try:
+            if item is not None and item.card_id is not None:
+                context = workspace.card_context(item.card_id)
+            elif compass_id is not None:
+                context = workspace.current_card_context(compass_id)
+        except DamagedCardError as error:  # never shown, never printed
+            damaged = str(error)
         self.context = context
         heading = ""
         if item is not None and context is None:
@@ -274,7 +305,9 @@ class MainWindow(QMainWindow):
                 if compass_id is None
                 else f"{vessel.name} — {workspace.log.compass(compass_id).label}"
             )
-            if compass_id is None:
+            if damaged:
+                self.card_view.empty.setText("⚠ " + damaged[0].upper() + damaged[1:] + ".")
+            elif compass_id is None:
                 self.card_view.empty.setText(
                     self.tr("No compass recorded for this vessel yet: add one with “Add compass”.")
                 )
@@ -306,12 +339,14 @@ class MainWindow(QMainWindow):
         self.delete_action.setEnabled(item is not None and item.kind in ("vessel", "compass"))
 
     def _step_changed(self, step: int) -> None:
-        self.workspace.log.set_setting(TABLE_STEP, step)
+        with self._not_saved():
+            self.workspace.log.set_setting(TABLE_STEP, step)
         self._picked(self.selected)
 
     def set_palette(self, name: str) -> None:
         self.palettes.apply(name)
-        self.workspace.log.set_setting(PALETTE, name)
+        with self._not_saved():  # the colours change all the same
+            self.workspace.log.set_setting(PALETTE, name)
         self._palette_actions[name].setChecked(True)
 
     def _busy_changed(self, busy: bool, label: str) -> None:
@@ -322,21 +357,23 @@ class MainWindow(QMainWindow):
     # --- vessels and compasses ------------------------------------------------------------------
 
     def _report(self, error: Exception) -> None:
-        QMessageBox.warning(self, self.tr("Not done"), str(error))
+        plain_message(self, QMessageBox.Icon.Warning, self.tr("Not done"), str(error))
 
     def add_vessel(self) -> None:
         dialog = VesselDialog(self, title=self.tr("Add vessel"))
         if dialog.exec():
-            vessel = self.workspace.add_vessel(*dialog.values())
-            self.refresh(NavigatorItem("vessel", vessel.id))  # type: ignore[arg-type]
+            with self._not_saved():
+                vessel = self.workspace.add_vessel(*dialog.values())
+                self.refresh(NavigatorItem("vessel", vessel.id))  # type: ignore[arg-type]
 
     def add_compass(self) -> None:
         if self.selected is None:
             return
         dialog = CompassDialog(self, title=self.tr("Add compass"))
         if dialog.exec():
-            compass = self.workspace.add_compass(self.selected.vessel_id, *dialog.values())
-            self.refresh(NavigatorItem("compass", self.selected.vessel_id, compass.id))
+            with self._not_saved():
+                compass = self.workspace.add_compass(self.selected.vessel_id, *dialog.values())
+                self.refresh(NavigatorItem("compass", self.selected.vessel_id, compass.id))
 
     def edit_selected(self) -> None:
         item = self.selected
@@ -352,8 +389,9 @@ class MainWindow(QMainWindow):
                 title=self.tr("Edit vessel"),
             )
             if dialog.exec():
-                self.workspace.update_vessel(item.vessel_id, *dialog.values())
-                self.refresh(item)
+                with self._not_saved():
+                    self.workspace.update_vessel(item.vessel_id, *dialog.values())
+                    self.refresh(item)
         elif item.kind == "compass" and item.compass_id is not None:
             compass = self.workspace.log.compass(item.compass_id)
             dialog = CompassDialog(
@@ -365,8 +403,9 @@ class MainWindow(QMainWindow):
                 title=self.tr("Edit compass"),
             )
             if dialog.exec():
-                self.workspace.update_compass(item.compass_id, *dialog.values())
-                self.refresh(item)
+                with self._not_saved():
+                    self.workspace.update_compass(item.compass_id, *dialog.values())
+                    self.refresh(item)
 
     def delete_selected(self) -> None:
         item = self.selected
@@ -394,6 +433,10 @@ class MainWindow(QMainWindow):
     # --- files ---------------------------------------------------------------------------------
 
     def import_file(self, path: str | None = None) -> bool:
+        """Import a card or survey file; a large one is read off the GUI thread, with progress.
+
+        Returns whether it was imported (for a large file: whether reading it began).
+        """
         if not path:
             path, _ = QFileDialog.getOpenFileName(
                 self,
@@ -403,14 +446,42 @@ class MainWindow(QMainWindow):
             )
             if not path:
                 return False
-        try:
-            result = self.workspace.import_file(path)
-        except (CompassError, StoreError) as error:
-            QMessageBox.warning(
-                self,
-                self.tr("Not imported"),
-                self.tr("{error}\n\nNothing was changed in the compass log.").format(error=error),
+        if _size(path) > LARGE_IMPORT_BYTES:
+            chosen = path
+
+            def work(progress: Callable[[float], None]) -> ImportDocument:
+                progress(0.05)
+                read = read_import(chosen)
+                progress(0.9)
+                return read
+
+            self.tasks.run(
+                self.tr("Reading {name}…").format(name=Path(path).name),
+                work,
+                self._store_import,
+                self._not_imported,
             )
+            return True
+        try:
+            read = read_import(path)
+        except CompassError as error:
+            self._not_imported(str(error))
+            return False
+        return self._store_import(read)
+
+    def _not_imported(self, error: str) -> None:
+        plain_message(
+            self,
+            QMessageBox.Icon.Warning,
+            self.tr("Not imported"),
+            self.tr("{error}\n\nNothing was changed in the compass log.").format(error=error),
+        )
+
+    def _store_import(self, read: ImportDocument) -> bool:
+        try:
+            result = self.workspace.store_import(read)
+        except (CompassError, StoreError) as error:
+            self._not_imported(str(error))
             return False
         if result.card is not None:
             self.refresh(NavigatorItem("card", result.vessel.id, result.compass.id, result.card.id))  # type: ignore[arg-type]
@@ -425,6 +496,13 @@ class MainWindow(QMainWindow):
                 vessel=result.vessel.name, compass=result.compass.label
             )
         self.statusBar().showMessage(message, 10000)
+        if result.note:
+            plain_message(
+                self,
+                QMessageBox.Icon.Information,
+                self.tr("Imported"),
+                f"{message}\n\n{result.note[0].upper()}{result.note[1:]}.",
+            )
         return True
 
     def export_card(self, path: str | None = None) -> bool:
@@ -470,6 +548,54 @@ class MainWindow(QMainWindow):
         self.statusBar().showMessage(self.tr("Survey exported to {path}").format(path=path), 10000)
         return True
 
+    # --- backups -------------------------------------------------------------------------------
+
+    def restore_backup(self, backup: BackupInfo | None = None, *, confirm: bool = True) -> bool:
+        """Put a backup back in place of the log (chosen in a dialog unless given); True if done.
+
+        The log as it was is backed up first (the workspace does it), so the
+        status bar can say which backup undoes this.
+        """
+        from compass_gui.ui.backup_dialog import BackupDialog, confirm_restore
+
+        if self.wizard is not None and self.wizard.isVisible():
+            self._report(Exception(self.tr("Finish or close the procedure first.")))
+            return False
+        if backup is None:
+            try:
+                backups = self.workspace.backups()
+            except (StoreError, OSError) as error:
+                self._report(error)
+                return False
+            if not backups:
+                QMessageBox.information(
+                    self,
+                    self.tr("Restore from backup"),
+                    self.tr("There is no backup of the compass log yet."),
+                )
+                return False
+            dialog = BackupDialog(backups, self)
+            if not dialog.exec() or dialog.chosen() is None:
+                return False
+            backup = dialog.chosen()
+            assert backup is not None
+        if confirm and not confirm_restore(self, backup):
+            return False
+        try:
+            safety = self.workspace.restore_backup(backup)
+        except (StoreError, OSError) as error:
+            self._report(error)
+            return False
+        self.selected = None
+        self.refresh()
+        message = self.tr("Restored {backup}.").format(backup=backup.describe())
+        if safety is not None:
+            message += " " + self.tr("The log as it was is kept as {backup}.").format(
+                backup=safety.describe()
+            )
+        self.statusBar().showMessage(message, 30000)
+        return True
+
     # --- the procedures --------------------------------------------------------------------------
 
     def start_wizard(self, kind: str) -> FlowWizard | None:
@@ -498,7 +624,7 @@ class MainWindow(QMainWindow):
     def _card_pages(self):  # type: ignore[no-untyped-def]
         assert self.context is not None and self.context.card.id is not None
         return self.printing.card_pages(
-            self.workspace.log.export_card(self.context.card.id),
+            self.workspace.card_document(self.context.card.id),
             self.workspace.options().table_step_deg,
         )
 
@@ -507,9 +633,25 @@ class MainWindow(QMainWindow):
         log = self.workspace.log
         return self.printing.report_pages(
             log.export_survey(self.context.card.survey_id),
-            log.export_card(self.context.card.id),
+            self.workspace.card_document(self.context.card.id),
             self.workspace.options().table_step_deg,  # type: ignore[arg-type]
         )
+
+    @contextmanager
+    def _not_saved(self) -> Iterator[None]:
+        """A write the log could not take (a full disk, a read-only folder): say what and why."""
+        try:
+            yield
+        except StoreError as error:
+            plain_message(self, QMessageBox.Icon.Warning, self.tr("Not saved"), str(error))
+
+    @contextmanager
+    def _refused(self) -> Iterator[None]:
+        """A card that fails its check (or a log that cannot be read) is not printed: say why."""
+        try:
+            yield
+        except (CompassError, StoreError) as error:
+            QMessageBox.warning(self, self.tr("Not printed"), str(error))
 
     def _pdf_path(self, title: str, suggested: str) -> str:
         path, _ = QFileDialog.getSaveFileName(
@@ -519,7 +661,8 @@ class MainWindow(QMainWindow):
 
     def print_card(self) -> None:
         if self.context is not None:
-            self.printing.preview(self._card_pages())
+            with self._refused():
+                self.printing.preview(self._card_pages())
 
     def save_card_pdf(self, path: str | None = None) -> None:
         if self.context is None or self.context.card.id is None:
@@ -529,11 +672,13 @@ class MainWindow(QMainWindow):
             self.workspace.suggested_card_filename(self.context.card.id).replace(".json", ".pdf"),
         )
         if path:
-            self.printing.save_pdf(self._card_pages(), path)
+            with self._refused():
+                self.printing.save_pdf(self._card_pages(), path)
 
     def print_report(self) -> None:
         if self.context is not None and self.context.card.survey_id is not None:
-            self.printing.preview(self._report_pages())
+            with self._refused():
+                self.printing.preview(self._report_pages())
 
     def save_report_pdf(self, path: str | None = None) -> None:
         if self.context is None or self.context.card.survey_id is None:
@@ -545,7 +690,8 @@ class MainWindow(QMainWindow):
         )  # type: ignore[arg-type]
         path = path or self._pdf_path(self.tr("Save the survey report as PDF"), suggested)
         if path:
-            self.printing.save_pdf(self._report_pages(), path)
+            with self._refused():
+                self.printing.save_pdf(self._report_pages(), path)
 
     def _error_pages(self):  # type: ignore[no-untyped-def]
         view = self.accuracy_view
@@ -574,11 +720,12 @@ class MainWindow(QMainWindow):
         dialog = SettingsDialog({s.key: log.setting(s) for s in ALL_SETTINGS}, self)
         if dialog.exec():
             by_key = {s.key: s for s in ALL_SETTINGS}
-            for key, value in dialog.values().items():
-                try:
-                    log.set_setting(by_key[key], value)
-                except ValueError as error:
-                    self._report(error)
+            with self._not_saved():
+                for key, value in dialog.values().items():
+                    try:
+                        log.set_setting(by_key[key], value)
+                    except ValueError as error:
+                        self._report(error)
             self._picked(self.selected)
 
     def about(self) -> None:

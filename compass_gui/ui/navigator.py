@@ -8,6 +8,7 @@ from PySide6.QtCore import Qt, Signal
 from PySide6.QtWidgets import QTreeWidget, QTreeWidgetItem, QWidget
 
 from compass_gui.survey.workspace import VesselNode
+from compass_gui.ui.text import plain_tooltip
 
 __all__ = ["Navigator", "NavigatorItem"]
 
@@ -57,8 +58,12 @@ class Navigator(QTreeWidget):
             vessel_item.setData(0, _ROLE, NavigatorItem("vessel", vessel.id))  # type: ignore[arg-type]
             vessel_item.setToolTip(
                 0,
-                " · ".join(
-                    x for x in (f"IMO {vessel.imo}" if vessel.imo else "", vessel.call_sign) if x
+                plain_tooltip(  # the call sign is as typed: never HTML
+                    " · ".join(
+                        x
+                        for x in (f"IMO {vessel.imo}" if vessel.imo else "", vessel.call_sign)
+                        if x
+                    )
                 ),
             )
             self.addTopLevelItem(vessel_item)

@@ -12,7 +12,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
-from PySide6.QtCore import QByteArray, QObject, QRectF, Signal
+from PySide6.QtCore import QByteArray, QObject, QRectF, QTimer, Signal
 from PySide6.QtGui import QPageLayout, QPageSize, QPainter
 from PySide6.QtPrintSupport import QPrinter, QPrintPreviewDialog
 from PySide6.QtSvg import QSvgRenderer
@@ -54,6 +54,21 @@ def paint_pages(printer: QPrinter, pages: Sequence[bytes]) -> None:
         painter.end()
 
 
+def _forget_later(previews: dict[QPrintPreviewDialog, QPrinter], printer: QPrinter) -> None:
+    """A preview is gone: let its printer go, once the widgets that painted on it are gone too.
+
+    Plain Python only: this runs from ``destroyed``, perhaps while the window (and the
+    :class:`Printing` that kept the printer) is being torn down.
+    """
+
+    def forget() -> None:
+        for dialog, kept in list(previews.items()):
+            if kept is printer:
+                del previews[dialog]
+
+    QTimer.singleShot(0, forget)
+
+
 class Printing(QObject):
     """What the File menu and the accuracy view ask for."""
 
@@ -65,6 +80,7 @@ class Printing(QObject):
         self._tasks = tasks
         self._paper = paper
         self._parent = parent
+        self._previews: dict[QPrintPreviewDialog, QPrinter] = {}  # open previews and their printers
 
     # --- what to print ------------------------------------------------------------------
 
@@ -149,9 +165,16 @@ class Printing(QObject):
             return figures_to_svg(figures)
 
         def ready(svgs: list[bytes]) -> None:
-            dialog = QPrintPreviewDialog(make_printer(self._paper()), self._parent)
+            # The dialog does not own its printer, and PySide frees a QPrinter nobody references:
+            # keep it here for as long as the dialog exists (the preview paints on it).
+            printer = make_printer(self._paper())
+            dialog = QPrintPreviewDialog(printer, self._parent)
+            previews = self._previews
+            previews[dialog] = printer
+            dialog.destroyed.connect(lambda *_: _forget_later(previews, printer))
+            dialog.finished.connect(dialog.deleteLater)
             dialog.setWindowTitle(self.tr("Print preview"))
-            dialog.paintRequested.connect(lambda printer: paint_pages(printer, svgs))
+            dialog.paintRequested.connect(lambda target: paint_pages(target, svgs))
             dialog.resize(900, 1000)
             if on_ready:
                 on_ready(dialog)

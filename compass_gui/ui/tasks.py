@@ -14,6 +14,8 @@ from typing import Any
 
 from PySide6.QtCore import QObject, QRunnable, QThreadPool, Signal, Slot
 
+from compass_gui.core.errors import CompassError
+
 __all__ = ["TaskRunner"]
 
 Work = Callable[[Callable[[float], None]], Any]
@@ -35,6 +37,8 @@ class _Job(QRunnable):
     def run(self) -> None:
         try:
             result = self.work(self.signals.progress.emit)
+        except CompassError as error:  # bad input: the user is told, no traceback
+            self.signals.failed.emit(str(error))
         except Exception as error:  # reported to the user, not lost in a thread
             traceback.print_exc()
             self.signals.failed.emit(str(error) or error.__class__.__name__)

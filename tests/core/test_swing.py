@@ -158,3 +158,43 @@ def test_observation_validation() -> None:
         Observation(10.0, 1.0, 0.0)
     with pytest.raises(InputError, match="shore_force"):
         fit_swing([Observation(h, 0.0, 1.0) for h in range(0, 360, 45)], shore_force=0.0)
+
+
+def _misfit(fit: object) -> list[str]:
+    return [w for w in fit.warnings if "do not fit a deviation curve" in w]  # type: ignore[attr-defined]
+
+
+def test_readings_that_scatter_as_assumed_raise_no_misfit_warning() -> None:
+    # 0.4° of noise against the assumed 0.5°: the χ² test stays quiet on every seed tried
+    ship = Ship.example("compensated")
+    for seed in range(20):
+        observations, _ = _swing(
+            ship, np.arange(0.0, 360.0, 22.5), deviation_noise_deg=0.4,
+            rng=np.random.default_rng(seed),
+        )  # fmt: skip
+        assert not _misfit(fit_swing(observations)), seed
+
+
+def test_readings_that_do_not_fit_a_curve_are_named_with_their_likely_causes() -> None:
+    ship = Ship.example("compensated")
+    observations, _ = _swing(ship, np.arange(0.0, 360.0, 30.0))
+    # three deviations entered with the wrong sign (E for W): no curve goes through them
+    wrong = [
+        Observation(o.compass_deg, -o.deviation_deg - 1.5 if i in (1, 5, 8) else o.deviation_deg)
+        for i, o in enumerate(observations)
+    ]
+    fit = fit_swing(wrong)
+    (warning,) = _misfit(fit)
+    assert (
+        "99 %" in warning and "wrong way (E/W)" in warning and "mistyped compass heading" in warning
+    )
+    assert fit.sigma_deg is not None and f"scatter {fit.sigma_deg:.2f}°" in warning
+
+
+def test_a_lambda_no_compass_has_is_refused_by_the_fit() -> None:
+    ship = Ship.example("compensated")
+    observations, shore = _swing(ship, np.arange(0.0, 360.0, 45.0))
+    with pytest.raises(InputError, match="no compass has"):
+        fit_swing(observations, shore / 3.0)
+    fit = fit_swing(observations, shore * 1.6)
+    assert any("outside the usual 0.6–1.1" in w for w in fit.warnings)

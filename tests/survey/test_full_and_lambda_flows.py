@@ -9,7 +9,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from compass_gui.core import InputError, Ship
+from compass_gui.core import CompassError, InputError, Ship
+from compass_gui.core.coefficients import ExactCoefficients
 from compass_gui.core.records import Card, Compass, MagnetSet, Vessel
 from compass_gui.store import CompassLog
 from compass_gui.survey.entries import ObservationEntry
@@ -209,3 +210,78 @@ def test_an_airy_step_far_off_its_heading_is_refused(log: CompassLog) -> None:
     assert not check.ok and "steady the ship on magnetic 000° (N)" in check.problem
     with pytest.raises(InputError):
         flow.observe_airy()
+
+
+def _lambda_flow_with_readings(
+    log: CompassLog, ship: Ship, card: ExactCoefficients, shore: float, *, deviations: bool
+) -> LambdaFlow:
+    compass_id = _compass(log)
+    log.add_card(Card(compass_id, dt.date(2025, 1, 1), "full", card, 0.95))
+    flow = LambdaFlow.start(log, compass_id, now=NOW)
+    flow.set_field("observer", "Chief officer")
+    flow.leave("start")
+    flow.set_field("shore_entry", f"{shore:.6f}")
+    flow.add_shore()
+    flow.leave("shore")
+    r = ship.readings_by_compass(np.arange(0.0, 360.0, 45.0))
+    for k in range(8):
+        texts = {"compass": f"{r.compass_deg[k]}", "readings": f"{r.force[k]:.8f}"}
+        if deviations:
+            texts["deviation"] = f"{r.deviation_deg[k]:.8f}"
+        flow.set_entry("ship", ObservationEntry("direct", texts))
+        flow.add_ship()
+    flow.leave("ship")
+    return flow
+
+
+def test_lambda_comes_from_the_deviations_observed_not_from_a_stale_card(log: CompassLog) -> None:
+    ship = Ship.example("compensated")
+    truth = ship.coefficients().degrees()
+    stale = ExactCoefficients.from_degrees(**(truth | {"B": truth["B"] + 3.0, "D": truth["D"] - 2}))
+    flow = _lambda_flow_with_readings(log, ship, stale, ship.shore_force(), deviations=True)
+    fit = flow.result()
+    assert fit.method == "joint"
+    assert fit.lam == pytest.approx(ship.lam, rel=1e-9)
+    assert fit.relative_std is not None and fit.relative_std < 1e-6  # the readings fix it
+    assert fit.adequate
+    assert any("depart from the card by up to" in w for w in fit.warnings)
+    # the same readings judged against the stale card would look far worse
+    from compass_gui.core.shielding import fit_lambda
+
+    against_card = fit_lambda(flow.ship_observations(), [ship.shore_force()], stale)
+    assert against_card.relative_std > 100 * fit.relative_std
+
+
+def test_a_lambda_no_compass_has_is_refused(log: CompassLog) -> None:
+    ship = Ship.example("compensated")
+    # the shore reading taken a third of the true one: λ would come out near 2.6
+    flow = _lambda_flow_with_readings(
+        log, ship, ship.coefficients(), ship.shore_force() / 3.0, deviations=False
+    )
+    problem = flow.problem("result")
+    assert "no compass has" in problem and "shore reading" in problem
+    with pytest.raises(CompassError):
+        flow.finish()
+
+
+def test_a_lambda_outside_the_usual_range_is_warned(log: CompassLog) -> None:
+    ship = Ship.example("compensated")
+    flow = _lambda_flow_with_readings(
+        log, ship, ship.coefficients(), ship.shore_force() * 1.6, deviations=False
+    )
+    fit = flow.result()
+    assert fit.lam < 0.6
+    assert any("outside the usual 0.6–1.1" in w for w in fit.warnings)
+
+
+def test_good_enough_compares_the_size_of_the_error() -> None:
+    from compass_gui.core.shielding import LambdaFit, shore_reading
+
+    base = dict(
+        lambda_mean=0.9, method="card", coefficients=ExactCoefficients(), count=8,
+        shore=shore_reading(40.0),
+    )  # fmt: skip
+    assert LambdaFit(0.9, 0.001, **base).adequate
+    assert not LambdaFit(0.9, -0.5, **base).adequate  # a negative error is no licence
+    assert not LambdaFit(0.9, float("nan"), **base).adequate
+    assert not LambdaFit(0.9, None, **base).adequate

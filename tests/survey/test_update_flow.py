@@ -27,7 +27,9 @@ def log(tmp_path: Path) -> CompassLog:
     opened.close()
 
 
-def _compass_with_card(log: CompassLog, lam: float | None = SHIP.lam) -> int:
+def _compass_with_card(
+    log: CompassLog, lam: float | None = SHIP.lam, valid_until: dt.date = dt.date(2026, 12, 1)
+) -> int:
     vessel = log.add_vessel(Vessel("Test ship"))
     compass = log.add_compass(Compass(vessel.id, serial="T-1"))
     log.add_card(
@@ -37,7 +39,7 @@ def _compass_with_card(log: CompassLog, lam: float | None = SHIP.lam) -> int:
             "full",
             SHIP.coefficients(),
             lam,
-            valid_until=dt.date(2026, 12, 1),
+            valid_until=valid_until,
         )
     )
     return compass.id
@@ -112,6 +114,8 @@ def test_within_tolerance_skips_the_adjustment(log: CompassLog) -> None:
     flow.leave("check")  # no check observation: fine
     card = flow.finish()
     assert not card.update.adjusted and "Within tolerance" in card.notes
+    assert card.update.verdict == "within" and card.update.extends_validity
+    assert card.valid_until == NOW.date() + dt.timedelta(days=365)
 
 
 def test_not_adjusting_issues_a_table_with_b_and_c_as_found(log: CompassLog) -> None:
@@ -126,6 +130,76 @@ def test_not_adjusting_issues_a_table_with_b_and_c_as_found(log: CompassLog) -> 
     assert card.coefficients.degrees()["C"] == pytest.approx(
         storm.coefficients().degrees()["C"], abs=1e-6
     )
+    # the card tells the truth: the compass needs adjusting, and the validity stays
+    record = card.update
+    assert record is not None and record.verdict == "not_adjusted"
+    assert not record.extends_validity
+    assert card.valid_until == dt.date(2026, 12, 1)  # the card it updates expires then
+    assert "Within tolerance" not in card.notes and "within tolerance" not in card.notes
+    assert "NEEDS ADJUSTING" in card.notes
+    # by how much, against which tolerance: a 3° C off the card, 1° allowed
+    assert record.table_change_deg == pytest.approx(3.0, abs=0.2)  # exact, not first-order
+    assert f"{record.table_change_deg:.1f}° (tolerance 1°)" in card.notes
+
+
+def test_an_unadjusted_update_may_get_a_short_provisional_validity(log: CompassLog) -> None:
+    from compass_gui.store.settings import PROVISIONAL_VALIDITY_DAYS
+
+    log.set_setting(PROVISIONAL_VALIDITY_DAYS, 14)
+    compass_id = _compass_with_card(log)
+    storm = SHIP.with_correctors(dQ=math.radians(3.0) * SHIP.lam * SHIP.H)
+    flow = UpdateFlow.start(log, compass_id, now=NOW)
+    _drive(flow, storm, 10.0)
+    flow.leave("result")
+    flow.set_field("adjusted", "no")
+    flow.leave("adjust")
+    card = flow.finish()
+    # the card it updates expired on 2026-12-01: a provisional validity never extends it
+    assert card.valid_until == dt.date(2026, 12, 1)
+    # on a card valid for months yet, the provisional validity shortens it to two weeks
+    later = UpdateFlow.start(log, _compass_with_card(log, valid_until=dt.date(2027, 6, 1)), now=NOW)
+    _drive(later, storm, 10.0)
+    later.leave("result")
+    later.set_field("adjusted", "no")
+    later.leave("adjust")
+    assert later.new_card().valid_until == NOW.date() + dt.timedelta(days=14)
+
+
+def test_restored_without_a_check_is_not_extended(log: CompassLog) -> None:
+    compass_id = _compass_with_card(log)
+    storm = SHIP.with_correctors(dP=math.radians(2.0) * SHIP.lam * SHIP.H)
+    flow = UpdateFlow.start(log, compass_id, now=NOW)
+    _drive(flow, storm, 63.0)
+    flow.leave("result")
+    flow.set_field("adjusted", "yes")
+    flow.leave("adjust")
+    flow.leave("check")  # no check observation
+    card = flow.finish()
+    assert card.update is not None and card.update.verdict == "unchecked"
+    assert card.valid_until == dt.date(2026, 12, 1)
+    assert "NOT yet confirmed" in card.notes
+
+
+def test_a_check_that_does_not_confirm_is_not_extended(log: CompassLog) -> None:
+    compass_id = _compass_with_card(log)
+    storm = SHIP.with_correctors(dP=math.radians(4.0) * SHIP.lam * SHIP.H)
+    flow = UpdateFlow.start(log, compass_id, now=NOW)
+    _drive(flow, storm, 63.0)
+    flow.leave("result")
+    flow.set_field("adjusted", "yes")
+    flow.leave("adjust")
+    # the correctors were not really moved: 4° of B still on 090°, beyond twice M_δ (2.2°)
+    check = storm.readings_by_compass(np.array([90.0]))
+    flow.set_entry(
+        "check",
+        ObservationEntry("direct", {"compass": "90", "deviation": f"{check.deviation_deg[0]:.6f}"}),
+    )
+    flow.leave("check")
+    assert flow.check_confirms() is False
+    card = flow.finish()
+    assert card.update is not None and card.update.verdict == "check_failed"
+    assert card.valid_until == dt.date(2026, 12, 1)
+    assert "does NOT confirm" in card.notes
 
 
 def test_bad_entries_block_with_messages(log: CompassLog) -> None:

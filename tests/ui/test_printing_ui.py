@@ -6,12 +6,17 @@ import shutil
 import subprocess
 from pathlib import Path
 
+import numpy as np
 import pytest
-from PySide6.QtPrintSupport import QPrinter, QPrintPreviewDialog
+import shiboken6
+from PySide6.QtGui import QImage
+from PySide6.QtPrintSupport import QPrinter, QPrintPreviewDialog, QPrintPreviewWidget
+from PySide6.QtWidgets import QWidget
 from pytestqt.qtbot import QtBot
 
 from compass_gui.ui.main_window import MainWindow
 from compass_gui.ui.printing import make_printer
+from tests.ui.helpers import when_modal
 
 pytestmark = pytest.mark.skipif(
     shutil.which("pdftotext") is None, reason="needs pdftotext (poppler-utils)"
@@ -92,3 +97,82 @@ def test_error_plot_from_the_accuracy_view(
         and "Demonstration vessel" in text
         and "Monte Carlo" in text
     )
+
+
+# --- the print preview through the real path: menu or button, the modal dialog, its pages ----------
+
+
+def _cards(window: MainWindow) -> list:
+    return [data for _, data in window.navigator.items() if data.kind == "card"]
+
+
+def _grey(image: QImage) -> np.ndarray:
+    grey = image.convertToFormat(QImage.Format.Format_Grayscale8)
+    rows = np.frombuffer(grey.constBits(), np.uint8, grey.sizeInBytes())
+    return rows.reshape(grey.height(), grey.bytesPerLine())[:, : grey.width()]
+
+
+def _preview(window: MainWindow, qtbot: QtBot, trigger, *, pages: int = 1) -> dict:  # type: ignore[no-untyped-def]
+    """Trigger the real action, let the modal preview open and paint, look at it, close it."""
+    seen: dict = {}
+
+    def inspect(dialog: QWidget) -> None:
+        try:
+            assert isinstance(dialog, QPrintPreviewDialog)
+            seen["dialog"] = dialog
+            preview = dialog.findChild(QPrintPreviewWidget)
+            qtbot.waitUntil(lambda: preview.pageCount() >= pages, timeout=20000)
+            preview.setCurrentPage(preview.pageCount())  # scroll to the last page and paint it
+            qtbot.wait(300)
+            seen["pages"] = preview.pageCount()
+            seen["image"] = preview.grab().toImage()
+            seen["printer"] = window.printing._previews.get(dialog)
+        finally:
+            dialog.reject()  # Close
+
+    when_modal(inspect, timeout_ms=120000)
+    trigger()
+    qtbot.waitUntil(lambda: "image" in seen, timeout=120000)
+    # the dialog is gone, and the printer it painted on is let go with it
+    qtbot.waitUntil(lambda: not shiboken6.isValid(seen["dialog"]), timeout=5000)
+    qtbot.waitUntil(lambda: not window.printing._previews, timeout=5000)
+    assert isinstance(seen["printer"], QPrinter)
+    grey = _grey(seen["image"])
+    assert grey.min() < 80 and grey.max() > 240  # a white sheet with black text on it was painted
+    return seen
+
+
+def test_print_card_from_the_menu_twice(window: MainWindow, qtbot: QtBot) -> None:
+    cards = _cards(window)
+    window.navigator.setCurrentItem(window.navigator.find(cards[-1]))
+    first = _preview(window, qtbot, window.print_card_action.trigger)
+    assert first["pages"] == 1
+    # the application goes on: another card, and its preview too
+    window.navigator.setCurrentItem(window.navigator.find(cards[0]))
+    assert window.selected == cards[0]
+    second = _preview(window, qtbot, window.print_card_action.trigger)
+    assert second["pages"] == 1
+    assert "Demonstration vessel" in window.card_view.title.text()
+    assert window.isVisible()
+
+
+def test_print_the_survey_report_from_the_menu(window: MainWindow, qtbot: QtBot) -> None:
+    window.navigator.setCurrentItem(window.navigator.find(_cards(window)[-1]))
+    assert window.print_report_action.isEnabled()
+    report = _preview(window, qtbot, window.print_report_action.trigger, pages=2)
+    assert report["pages"] > 1
+    again = _preview(window, qtbot, window.print_report_action.trigger, pages=2)
+    assert again["pages"] == report["pages"]
+    card = _preview(window, qtbot, window.print_card_action.trigger)
+    assert card["pages"] == 1
+
+
+def test_print_the_error_plot_from_the_accuracy_view(window: MainWindow, qtbot: QtBot) -> None:
+    window.tabs.setCurrentWidget(window.accuracy_view)
+    button = window.accuracy_view.print_button
+    first = _preview(window, qtbot, button.click)
+    assert first["pages"] == 1
+    window.accuracy_view.m_delta.setValue(1.0)  # the view still works, and prints again
+    assert "M_δ" in window.accuracy_view.result.text()
+    second = _preview(window, qtbot, button.click)
+    assert second["pages"] == 1

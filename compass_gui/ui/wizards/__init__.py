@@ -11,6 +11,7 @@ from compass_gui.survey.full import FullCompensationFlow
 from compass_gui.survey.shielding_flow import LambdaFlow
 from compass_gui.survey.update import UpdateFlow
 from compass_gui.ui.palettes import PaletteManager
+from compass_gui.ui.text import plain_message
 from compass_gui.ui.wizards.common import FlowWizard
 from compass_gui.ui.wizards.full_wizard import FullWizard
 from compass_gui.ui.wizards.lambda_wizard import LambdaWizard
@@ -37,6 +38,7 @@ def open_wizard(
         box = QMessageBox(parent)
         box.setIcon(QMessageBox.Icon.Question)
         box.setWindowTitle(parent.tr("Unfinished survey"))
+        box.setTextFormat(Qt.TextFormat.PlainText)
         box.setText(
             parent.tr(
                 "An unfinished survey of {date} was found ({count} observations recorded)."
@@ -62,8 +64,11 @@ def open_wizard(
         try:
             flow = flow_class.start(log, compass_id)
         except FlowError as error:
-            QMessageBox.information(
-                parent, parent.tr("Cannot start"), str(error).capitalize() + "."
+            plain_message(
+                parent,
+                QMessageBox.Icon.Information,
+                parent.tr("Cannot start"),
+                str(error).capitalize() + ".",
             )
             return None
     wizard = wizard_class(flow, palettes, parent)  # type: ignore[arg-type]

@@ -40,6 +40,7 @@ from compass_gui.survey.entries import (
 )
 from compass_gui.survey.flow import SurveyFlow
 from compass_gui.ui.palettes import PaletteManager
+from compass_gui.ui.text import escape
 
 __all__ = [
     "EntryEditor",
@@ -66,10 +67,13 @@ EXAMPLES = {
 }
 
 
-def label(text: str, *, wrap: bool = True, name: str = "") -> QLabel:
-    widget = QLabel(text)
+def label(text: str, *, wrap: bool = True, name: str = "", rich: bool = False) -> QLabel:
+    """A label: plain text (what users and files supply is shown as typed, never as HTML),
+    or ``rich`` for our own markup — then any user text in it must go through ``escape``."""
+    widget = QLabel()
     widget.setWordWrap(wrap)
-    widget.setTextFormat(Qt.TextFormat.AutoText)
+    widget.setTextFormat(Qt.TextFormat.RichText if rich else Qt.TextFormat.PlainText)
+    widget.setText(text)
     if name:
         widget.setObjectName(name)
     return widget
@@ -289,7 +293,13 @@ class FlowPage(QWizardPage):
 
     def refresh(self) -> None:
         """Redraw from the flow (after anything changed)."""
-        self.problem.setText(self.flow.problem(self.page_name))
+        problem = self.flow.problem(self.page_name)
+        if self.flow.unsaved:
+            not_saved = self.tr(
+                "⚠ Not saved: {reason}. What you typed stays here and is saved as soon as the log can be written."
+            ).format(reason=self.flow.unsaved)
+            problem = f"{not_saved}\n{problem}" if problem else not_saved
+        self.problem.setText(problem)
         self.completeChanged.emit()
 
     def initializePage(self) -> None:  # noqa: N802 - Qt's name
@@ -332,7 +342,7 @@ class FinishPage(FlowPage):
 
     def __init__(self, flow: SurveyFlow, title: str, subtitle: str) -> None:
         super().__init__(flow, "finish", title, subtitle)
-        self.summary = label("", name="result")
+        self.summary = label("", name="result", rich=True)
         self.notes = QLineEdit(flow.field("notes"))
         self.notes.setPlaceholderText(self.tr("anything worth keeping (weather, draught, cargo)"))
         self.notes.textEdited.connect(lambda text: flow.set_field("notes", text))
@@ -350,13 +360,13 @@ class FinishPage(FlowPage):
             if card.valid_until
             else ""
         )
-        return "<br>".join(part for part in (valid, card.notes) if part)
+        return "<br>".join(part for part in (valid, escape(card.notes)) if part)
 
     def initializePage(self) -> None:  # noqa: N802 - Qt's name
         try:
             self.summary.setText(self.summary_text())
         except CompassError as error:
-            self.summary.setText(str(error))
+            self.summary.setText(escape(error))
         super().initializePage()
 
 
@@ -432,6 +442,9 @@ class EntryListPage(FlowPage):
         except InputError as error:
             self.problem.setText(error.message)
             return
+        except (CompassError, StoreError) as error:  # a full disk: the entry stays as typed
+            self.problem.setText(self.tr("Not recorded: {reason}").format(reason=error))
+            return
         self.editor.set_entry(self.flow.entry(self.prefix))
         self.editor.first_field().setFocus()
         self.refresh()
@@ -439,7 +452,11 @@ class EntryListPage(FlowPage):
     def withdraw(self) -> None:
         selected = self.list.selected_id()
         if selected is not None:
-            self.flow.withdraw(selected)
+            try:
+                self.flow.withdraw(selected)
+            except StoreError as error:
+                self.problem.setText(self.tr("Not withdrawn: {reason}").format(reason=error))
+                return
             self.refresh()
 
     def refresh(self) -> None:

@@ -23,6 +23,7 @@ from compass_gui.core.angles import format_deviation, format_heading
 from compass_gui.core.coefficients import COEFFICIENT_NAMES, ShieldingConstants
 from compass_gui.core.errors import CompassError, InputError
 from compass_gui.core.records import Correctors, MagnetSet
+from compass_gui.store import StoreError
 from compass_gui.store.settings import RESIDUAL_TOLERANCE_DEG
 from compass_gui.survey.full import (
     AIRY_SEQUENCE,
@@ -32,6 +33,7 @@ from compass_gui.survey.full import (
 )
 from compass_gui.ui.palettes import PaletteManager
 from compass_gui.ui.plots import DeviationPlot
+from compass_gui.ui.text import escape
 from compass_gui.ui.wizards.common import (
     EntryEditor,
     EntryListPage,
@@ -101,7 +103,10 @@ class _Start(FlowPage):
             else self.tr("No previous card.")
         )
         self.body.addWidget(
-            label(f"<b>{flow.vessel.name}</b> — {flow.compass.label}<br>{previous}")
+            label(
+                f"<b>{escape(flow.vessel.name)}</b> — {escape(flow.compass.label)}<br>{escape(previous)}",
+                rich=True,
+            )
         )
         self.observer, self.place = observer_form(
             self, who=self.tr("&Adjuster:"), place_hint=self.tr("swinging ground, roads")
@@ -143,7 +148,7 @@ class _Airy(FlowPage):
                 "On each heading: steady on the magnetic heading, observe, then move the corrector as asked."
             ),
         )
-        self.step_label = label("", name="result")
+        self.step_label = label("", name="result", rich=True)
         self.editor = EntryEditor(with_readings=False)
         self.editor.consume_enter = True
         self.editor.set_entry(flow.entry("airy"))
@@ -152,7 +157,7 @@ class _Airy(FlowPage):
         self.observe_button = QPushButton(self.tr("&Record the deviation"))
         self.observe_button.setAutoDefault(False)
         self.observe_button.clicked.connect(self.observe)
-        self.instruction = label("", name="result")
+        self.instruction = label("", name="result", rich=True)
         self.positions = QStackedWidget()
         self.b_editor = MagnetSetEditor(("forward", "aft"), flow.magnet_set("b_magnets"))
         self.c_editor = MagnetSetEditor(("starboard", "port"), flow.magnet_set("c_magnets"))
@@ -207,6 +212,9 @@ class _Airy(FlowPage):
             self.flow.observe_airy()  # type: ignore[attr-defined]
         except InputError as error:
             self.problem.setText(error.message)
+            return
+        except StoreError as error:  # a full disk: the entry stays as typed
+            self.problem.setText(self.tr("Not recorded: {reason}").format(reason=error))
             return
         self.editor.set_entry(self.flow.entry("airy"))
         self.refresh()
@@ -341,7 +349,7 @@ class _Fit(FlowPage):
                 "The exact coefficients fitted to the residual swing, with their standard errors."
             ),
         )
-        self.numbers = label("", name="result")
+        self.numbers = label("", name="result", rich=True)
         self.plot = DeviationPlot(palettes)
         self.residuals = ObservationList(
             [
@@ -364,7 +372,7 @@ class _Fit(FlowPage):
         try:
             fit = flow.fit()
         except CompassError as error:
-            self.numbers.setText(str(error))
+            self.numbers.setText(escape(error))
             super().initializePage()
             return
         exact = fit.coefficients.degrees()
@@ -385,13 +393,28 @@ class _Fit(FlowPage):
                     "λ = {lam:.4f}{std}; M {M:+.2f}°, N {N:.4f}, U {U:+.2f}°, V {V:.4f}"
                 ).format(lam=fit.lam, std=lam_std, **k)
             )
+        elif flow.card is not None and flow.card.lam is not None:
+            lines.append(
+                self.tr(
+                    "⚠ The deflector was not read: the card carries over λ = {lam:.4f} from the card of {date}. "
+                    "If the spheres or the Flinders bar were moved, determine λ anew (Compass → λ from the deflector)."
+                ).format(lam=flow.card.lam, date=flow.card.issued.isoformat())
+            )
+        else:
+            lines.append(
+                self.tr(
+                    "⚠ No λ: the deflector was not read, so the card will have no λ. Single-heading updates need it: "
+                    "determine it now (Back to the shore page and read the deflector with each heading), or later with "
+                    "Compass → λ from the deflector."
+                )
+            )
         if fit.sigma_deg is not None:
             lines.append(
                 self.tr("σ of one deviation {sigma:.2f}° ({dof} degrees of freedom)").format(
                     sigma=fit.sigma_deg, dof=fit.dof
                 )
             )
-        lines += [f"⚠ {w}" for w in fit.warnings]
+        lines += [f"⚠ {escape(w)}" for w in fit.warnings]
         if not fit.warnings:
             lines.append(self.tr("No warnings: the swing is well spread and every reading fits."))
         self.numbers.setText("<br>".join(lines))

@@ -11,9 +11,11 @@ from compass_gui.core.angles import format_deviation, format_heading
 from compass_gui.core.errors import CompassError, InputError
 from compass_gui.core.model import DeviationModel
 from compass_gui.core.shielding import LAMBDA_REQUIRED_REL
+from compass_gui.store import StoreError
 from compass_gui.survey.shielding_flow import SHIP_HEADINGS_NEEDED, LambdaFlow
 from compass_gui.ui.palettes import PaletteManager
 from compass_gui.ui.plots import style_axes
+from compass_gui.ui.text import escape
 from compass_gui.ui.wizards.common import (
     EntryEditor,
     EntryListPage,
@@ -45,11 +47,12 @@ class _Start(FlowPage):
         self.body.addWidget(
             label(
                 self.tr("<b>{vessel}</b> — {compass}<br>Card of {date}; λ now {lam}.").format(
-                    vessel=flow.vessel.name,
-                    compass=flow.compass.label,
+                    vessel=escape(flow.vessel.name),
+                    compass=escape(flow.compass.label),
                     date=card.issued.isoformat(),
                     lam=lam,
-                )
+                ),
+                rich=True,
             )
         )
         self.observer, self.place = observer_form(self, who=self.tr("&Observer:"))
@@ -96,6 +99,9 @@ class ReadingsPage(FlowPage):
             self.flow.add_shore()  # type: ignore[attr-defined]
         except InputError as error:
             self.problem.setText(error.message)
+            return
+        except StoreError as error:  # a full disk: the entry stays as typed
+            self.problem.setText(self.tr("Not recorded: {reason}").format(reason=error))
             return
         self.entry.clear()
         self.refresh()
@@ -160,7 +166,7 @@ class _Result(FlowPage):
             self.tr("By the exact fit on eq. (4) and by the seed's mean ΣH_k/(nH)."),
         )
         self.palettes = palettes
-        self.numbers = label("", name="result")
+        self.numbers = label("", name="result", rich=True)
         self.plot = pg.PlotWidget()
         item = self.plot.getPlotItem()
         item.setLabel("bottom", self.tr("Compass heading"), units="°")
@@ -185,7 +191,7 @@ class _Result(FlowPage):
         try:
             fit = flow.result()
         except CompassError as error:
-            self.numbers.setText(str(error))
+            self.numbers.setText(escape(error))
             super().initializePage()
             return
         relative = fit.relative_std
@@ -217,7 +223,7 @@ class _Result(FlowPage):
                 else "",
                 verdict=verdict,
             )
-            + "".join(f"<br>⚠ {w}" for w in fit.warnings)
+            + "".join(f"<br>⚠ {escape(w)}" for w in fit.warnings)
         )
         headings = np.arange(0.0, 360.5, 2.0)
         _, h = DeviationModel(fit.coefficients).deviation_by_compass(headings)

@@ -20,6 +20,7 @@ from compass_gui.survey.correctors import Advice
 from compass_gui.survey.update import ERROR_FIELDS, UpdateFlow
 from compass_gui.ui.palettes import PaletteManager
 from compass_gui.ui.plots import DeviationPlot
+from compass_gui.ui.text import escape
 from compass_gui.ui.wizards.common import EntryEditor, FinishPage, FlowPage, FlowWizard, label
 
 __all__ = ["UpdateWizard"]
@@ -78,8 +79,8 @@ class _Start(FlowPage):
                     "<b>{vessel}</b> — {compass}<br>Card of {date}: A {A}, D {D}, E {E}, λ {lam:.4f}; "
                     "the card's B<sub>T</sub> {B}, C<sub>T</sub> {C}.<br>M {M:+.2f}°, N {N:.4f}, U {U:+.2f}°, V {V:.4f}."
                 ).format(
-                    vessel=flow.vessel.name,
-                    compass=flow.compass.label,
+                    vessel=escape(flow.vessel.name),
+                    compass=escape(flow.compass.label),
                     date=card.issued.isoformat(),
                     A=format_deviation(c["A"], 2),
                     D=format_deviation(c["D"], 2),
@@ -88,7 +89,8 @@ class _Start(FlowPage):
                     C=format_deviation(c["C"], 2),
                     lam=card.lam,
                     **k,
-                )
+                ),
+                rich=True,
             )
         )
         form = QFormLayout()
@@ -140,7 +142,11 @@ class _Observation(FlowPage):
         self.body.addWidget(self.editor)
         errors = QGridLayout()
         errors.addWidget(
-            label(self.tr("<b>Errors of the instruments</b> (for m_B, m_C):")), 0, 0, 1, 4
+            label(self.tr("<b>Errors of the instruments</b> (for m_B, m_C):"), rich=True),
+            0,
+            0,
+            1,
+            4,
         )
         self.errors: dict[str, QLineEdit] = {}
         titles = {
@@ -176,8 +182,8 @@ class _Result(FlowPage):
             self.tr("B and C found"),
             self.tr("Exact by eq. (8); the seed's simplified eq. (12) beside it."),
         )
-        self.numbers = label("", name="result")
-        self.decision = label("", name="result")
+        self.numbers = label("", name="result", rich=True)
+        self.decision = label("", name="result", rich=True)
         self.plot = DeviationPlot(palettes)
         self.plot.setMinimumHeight(200)
         self.body.addWidget(self.numbers)
@@ -197,7 +203,7 @@ class _Result(FlowPage):
         try:
             result = flow.result()
         except CompassError as error:
-            self.numbers.setText(str(error))
+            self.numbers.setText(escape(error))
             super().initializePage()
             return
         rows = "".join(
@@ -234,7 +240,8 @@ class _Result(FlowPage):
             )
         else:
             text = self.tr(
-                "<b>Beyond tolerance:</b> the card is off by up to {change:.1f}° (tolerance {tol:g}°). Restore B and C with the correctors on the next page."
+                "<b>Beyond tolerance:</b> the card is off by up to {change:.1f}° (tolerance {tol:g}°). Restore B and C with the correctors on the next page; "
+                "the card's validity is extended only when a check observation confirms the restored card."
             )
         if not result.significant:
             text += self.tr(
@@ -259,12 +266,14 @@ class _Adjust(FlowPage):
             self.tr("Restore B and C"),
             self.tr("Move the B and C correctors; the ship stays on the same heading."),
         )
-        self.b = label("")
-        self.c = label("")
+        self.b = label("", rich=True)
+        self.c = label("", rich=True)
         self.expected = label("", name="result")
         self.moved = QRadioButton(self.tr("I &moved the correctors as asked"))
         self.not_moved = QRadioButton(
-            self.tr("I &cannot move them now: issue a new table with B and C as found")
+            self.tr(
+                "I &cannot move them now: a table with B and C as found (compass needs adjusting, validity not extended)"
+            )
         )
         group = QButtonGroup(self)
         group.addButton(self.moved)

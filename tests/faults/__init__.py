@@ -1,0 +1,1 @@
+"""Fault injection: the compass log under SIGKILL (issue 8)."""
