@@ -82,6 +82,11 @@ def check_card(card: Card, what: str = "the card") -> None:
     give the tables it was issued with. (A card may be issued already expired:
     an update that left the compass out of tolerance keeps the old expiry.)
     """
+    if card.damage:
+        raise DamagedCardError(
+            f"{what} is damaged in the compass log: {card.damage}. It is not shown or printed; "
+            "restore a backup (File → Restore from backup) or import the card again"
+        )
     DeviationModel(card.coefficients)  # UnstableCompassError for coefficients no compass has
     for name, day in (("date", card.issued), ("valid until", card.valid_until)):
         if day is not None and not EARLIEST <= day <= LATEST:

@@ -772,11 +772,8 @@ def card_from_document(doc: Field) -> CardDocument:
     update = _read_update(doc["update"]) if doc.has("update") else None
     correctors = _read_correctors(doc.get("correctors"))
     issued = _date(doc["date"])
+    # may be before the date: an update that left the compass out of tolerance keeps the old expiry
     valid_until = _date(doc["valid_until"]) if doc.has("valid_until") else None
-    if valid_until is not None and valid_until < issued:
-        raise doc["valid_until"].error(
-            f"{valid_until.isoformat()} is before the card's date {issued.isoformat()}; check the dates"
-        )
     try:
         card = Card(
             compass_id=None,

@@ -354,6 +354,8 @@ class Card:
     id: int | None = None
     # the tables the card was issued with (core.card_check): kept by the log, checked before use
     seal: tuple[float, ...] = field(default=(), repr=False, compare=False)
+    # why the log could not read this card whole ('' if it could): such a card is never used
+    damage: str = field(default="", compare=False)
 
     def __post_init__(self) -> None:
         if self.kind not in CARD_KINDS:

@@ -35,6 +35,8 @@ __all__ = [
 ]
 
 LAMBDA_REQUIRED_REL = 0.008  # the seed: λ to 0.8 % for the update to reach 0.5°
+_MAX_READING = 1e7  # a deflector's scale reads far below this
+_RATIO_LIMITS = (0.02, 10.0)  # H_k/H aboard: λh lies far inside this for any settled compass
 
 
 @dataclass(frozen=True)
@@ -58,6 +60,8 @@ def shore_reading(
         raise InputError(field_name, "every reading must be a finite number")
     if np.any(array <= 0.0):
         raise InputError(field_name, "a deflector reading must be positive")
+    if np.any(array > _MAX_READING):
+        raise InputError(field_name, f"{float(array.max()):g} is no deflector reading")
     spread = float(array.std(ddof=1)) if array.size > 1 else None
     return ShoreReading(float(array.mean()), spread, int(array.size))
 
@@ -111,7 +115,15 @@ def fit_lambda(
     if not with_force:
         raise InputError("observations", "no deflector readings aboard were given")
     compass = np.array([o.compass_deg for o in with_force])
-    ratio = np.array([o.force for o in with_force], dtype=float) / shore.mean
+    with np.errstate(over="ignore"):  # an overflow is an inf, refused just below
+        ratio = np.array([o.force for o in with_force], dtype=float) / shore.mean
+    low, high = _RATIO_LIMITS
+    if not np.all((ratio >= low) & (ratio <= high)):
+        raise InputError(
+            "observations",
+            f"the readings aboard must lie between {low:g} and {high:g} times the shore reading "
+            f"({shore.mean:g}); check that both are of the same deflector",
+        )
     lambda_mean = float(ratio.mean())
     warnings: list[str] = []
     distinct = np.unique(np.round(compass, 6))

@@ -145,10 +145,11 @@ def card_print(
         valid=valid,
         harmonics={n: format_deviation(harmonics[n], 2) for n in COEFFICIENT_NAMES},
         exact={n: format_deviation(exact[n], 2) for n in COEFFICIENT_NAMES},
-        lam=f"{card.lam:.4f}"
+        lam=f"{card.lam:.4f}" if card.lam is not None else "not determined",
+        # M, N, U, V serve the simplified update formula, which needs λ too
+        constants=f"M {k['M']:+.2f}°   N {k['N']:.4f}   U {k['U']:+.2f}°   V {k['V']:.4f}"
         if card.lam is not None
-        else "not determined: single-heading updates need λ; determine it with the deflector",
-        constants=f"M {k['M']:+.2f}°   N {k['N']:.4f}   U {k['U']:+.2f}°   V {k['V']:.4f}",
+        else "Single-heading updates need λ: determine it with the deflector.",
         correctors=(
             ("Fore-and-aft magnets (B)", _magnets(correctors.b_magnets)),
             ("Athwartship magnets (C)", _magnets(correctors.c_magnets)),

@@ -197,6 +197,9 @@ def _copy(source: sqlite3.Connection, partial: Path) -> str:
     try:
         target = sqlite3.connect(partial, isolation_level=None, factory=LogConnection)
         try:
+            # a temporary file, synced once before it is moved into place: no journal, no syncs
+            target.execute("PRAGMA synchronous = OFF")
+            target.execute("PRAGMA journal_mode = OFF")
             source.backup(target)
             target.execute("PRAGMA journal_mode = DELETE")  # a plain file: read-only opens work
             return quick_check(target)

@@ -36,6 +36,7 @@ from compass_gui.core.documents import (
     survey_to_document,
 )
 from compass_gui.core.records import (
+    CARD_KINDS,
     Card,
     Compass,
     Correctors,
@@ -421,6 +422,28 @@ class CompassLog:
 
     @staticmethod
     def _card(row: sqlite3.Row) -> Card:
+        """The card of a row; one the log cannot read whole comes back marked damaged, never as a traceback."""
+        try:
+            return CompassLog._whole_card(row)
+        except (ValueError, TypeError, KeyError, OverflowError, AttributeError) as error:
+            try:
+                issued = dt.date.fromisoformat(row["issued"])
+            except (TypeError, ValueError):
+                issued = dt.date(1900, 1, 1)
+            return Card(
+                compass_id=row["compass_id"],
+                issued=issued,
+                kind=row["kind"] if row["kind"] in CARD_KINDS else "imported",
+                coefficients=ExactCoefficients(),
+                notes="(damaged in the compass log)",
+                previous_id=row["previous_id"],
+                survey_id=row["survey_id"],
+                id=row["id"],
+                damage=f"a stored value cannot be read ({error})",
+            )
+
+    @staticmethod
+    def _whole_card(row: sqlite3.Row) -> Card:
         update = json.loads(row["update_record"]) if row["update_record"] else None
         return Card(
             compass_id=row["compass_id"],
@@ -729,11 +752,17 @@ class CompassLog:
         return None
 
     def import_card(self, document: CardDocument) -> Card:
-        """Add an imported card (and its vessel and compass if new) in one transaction."""
+        """Add an imported card (and its vessel and compass if new) in one transaction.
+
+        The swing it was made from — or the old card's table it was converted
+        from — is kept as its observations, so the views show it beside the curve.
+        """
         with self.transaction():
             vessel, compass = self._find_or_add(document.vessel, document.compass)
             survey_id = None
-            if document.observations:
+            points = document.observations or document.table
+            source = "imported" if document.observations else "old table"
+            if points:
                 started = dt.datetime.combine(document.card.issued, dt.time(12, 0))
                 survey = self.add_survey(
                     Survey(
@@ -747,7 +776,7 @@ class CompassLog:
                     )
                 )
                 survey_id = survey.id
-                for o in document.observations:
+                for o in points:
                     self.add_observation(
                         LogObservation(
                             survey_id,
@@ -755,7 +784,7 @@ class CompassLog:
                             started,
                             o.compass_deg,
                             o.deviation_deg,
-                            "imported",
+                            source,
                             forces=(o.force,) if o.force else (),
                         )
                     )
@@ -863,7 +892,8 @@ def _check_writable(folder: Path, path: Path) -> None:
         folder.mkdir(parents=True, exist_ok=True)
     except OSError as error:
         if error.errno == errno.EROFS:
-            raise LogReadOnlyError.at_open(path, "it is on a read-only disk or file system") from None
+            why = "it is on a read-only disk or file system"
+            raise LogReadOnlyError.at_open(path, why) from None
         if error.errno in (errno.EACCES, errno.EPERM):
             why = f"its folder {folder} cannot be created ({error.strerror})"
             raise LogReadOnlyError.at_open(path, why) from None

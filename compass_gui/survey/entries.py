@@ -37,6 +37,7 @@ __all__ = [
 
 # A deviation this far from the prediction is accepted but flagged.
 PLAUSIBLE_MISS_DEG = 5.0
+_MAX_READING = 1e7  # as the documents' readers allow
 
 SOURCE_LABELS = {
     "direct": "deviation typed directly",
@@ -100,6 +101,8 @@ def parse_readings(text: str, name: str = "deflector readings") -> Readings:
             ) from None
         if not math.isfinite(value) or value <= 0.0:
             raise InputError(name, f"a deflector reading must be a positive number, got {part!r}")
+        if value > _MAX_READING:
+            raise InputError(name, f"{part} is no deflector reading (they lie far below 10⁷)")
         values.append(value)
     return Readings(tuple(values))
 

@@ -298,6 +298,10 @@ class SurveyFlow:
             stored = self.log.add_card(card)
             self.log.finish_survey(self.survey.id)  # type: ignore[arg-type]
         self.survey = self.log.survey(self.survey.id)  # type: ignore[arg-type]
+        try:
+            self.log.backup()  # a finished survey is worth a rolling backup
+        except StoreError as error:
+            self.unsaved = f"the card is stored, but no backup could be made: {error}"
         return stored
 
     def new_card(self) -> Card:

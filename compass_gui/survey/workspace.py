@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from compass_gui.core.angles import format_deviation, format_heading
-from compass_gui.core.card_check import check_card
+from compass_gui.core.card_check import DamagedCardError, check_card
 from compass_gui.core.documents import (
     SURVEY_FORMAT,
     CardDocument,
@@ -24,6 +24,7 @@ from compass_gui.core.documents import (
     SurveyDocument,
     card_from_document,
     loads,
+    old_table_departure,
     survey_from_document,
 )
 from compass_gui.core.errors import CompassError, InputError
@@ -45,19 +46,20 @@ from compass_gui.store.settings import (
 from compass_gui.survey.state_check import checked_state
 
 __all__ = [
+    "BackupInfo",
     "CardContext",
-    "open_workspace",
-    "read_import",
     "CompassNode",
     "DisplayOptions",
     "ImportDocument",
     "ImportResult",
+    "RecoveryReport",
+    "StoreError",  # what the window catches of the log's failures, without importing the store
     "VesselNode",
     "Workspace",
     "display_options",
+    "open_workspace",
+    "read_import",
     "write_json_atomically",
-    "BackupInfo",
-    "RecoveryReport",
 ]
 
 _MAX_IMPORT_BYTES = 5_000_000
@@ -114,6 +116,19 @@ class ImportDocument:
 LARGE_IMPORT_BYTES = 200_000  # read off the GUI thread, with progress, above this
 
 
+def _with_table_note(document: CardDocument) -> Card:
+    """An old card converted from its table says how far the table departs from the exact curve."""
+    departure = old_table_departure(document.table, DeviationModel(document.card.coefficients))
+    note = (
+        f"Converted from an old card's table of {len(document.table)} headings: the exact curve "
+        f"departs from it by at most {abs(departure.largest_deg):.2f}° "
+        f"(at {format_heading(departure.compass_deg, 0)})."
+    )
+    if departure.warning:
+        note += f" ⚠ {departure.warning[0].upper()}{departure.warning[1:]}."
+    return replace(document.card, notes=f"{note} {document.card.notes}".strip())
+
+
 def read_import(path: Path | str) -> ImportDocument:
     """Read and check a card or survey file (no log needed: safe off the GUI thread).
 
@@ -137,6 +152,8 @@ def read_import(path: Path | str) -> ImportDocument:
         else:
             document = card_from_document(doc)
             check_card(document.card)
+            if document.table and not document.observations:
+                document = replace(document, card=_with_table_note(document))
     except CompassError as error:
         raise InputError(path.name, str(error)) from None
     return ImportDocument(path.name, document, size)
@@ -249,13 +266,20 @@ class Workspace:
         cards = self.log.cards(compass.id)  # type: ignore[arg-type]
         index = next(i for i, c in enumerate(cards) if c.id == card.id)
         # refused here, before any view shows it or a printer prints it
-        check_card(card, f"card {index + 1} of {card.issued.isoformat()} ({compass.label})")
+        what = f"card {index + 1} of {card.issued.isoformat()} ({compass.label})"
+        check_card(card, what)
+        try:
+            observations = tuple(self.log.card_observations(card))
+        except CompassError as error:  # e.g. a reading stored as NaN
+            raise DamagedCardError(
+                f"{what} is damaged in the compass log: the swing it was made from cannot be read ({error})"
+            ) from None
         current = self.log.current_card(compass.id)  # type: ignore[arg-type]
         return CardContext(
             vessel,
             compass,
             card,
-            tuple(self.log.card_observations(card)),
+            observations,
             index + 1,
             cards[index - 1] if index > 0 else None,
             current is not None and current.id == card.id,
@@ -270,7 +294,7 @@ class Workspace:
 
     def history(self, compass_id: int) -> CardHistory:
         return card_history(
-            self.log.cards(compass_id),
+            [card for card in self.log.cards(compass_id) if not card.damage],
             self.today,
             age_limit_days=self.log.setting(CARD_AGE_LIMIT_DAYS),
             drift_tolerance_deg=self.log.setting(DRIFT_TOLERANCE_DEG),

@@ -144,10 +144,13 @@ class CardView(QWidget):
             self.corrector_form.addRow(label, value)
 
         self.update_box = QGroupBox(self.tr("Single-heading update"))
-        self.update_text = QLabel()
-        self.update_text.setWordWrap(True)
-        self.update_text.setTextFormat(Qt.TextFormat.PlainText)
-        QVBoxLayout(self.update_box).addWidget(self.update_text)
+        self.update_text = QLabel()  # what was observed and found
+        self.update_verdict = QLabel()  # what it means for the card
+        update_layout = QVBoxLayout(self.update_box)
+        for text in (self.update_text, self.update_verdict):
+            text.setWordWrap(True)
+            text.setTextFormat(Qt.TextFormat.PlainText)
+            update_layout.addWidget(text)
 
         left = QWidget()
         left_layout = QVBoxLayout(left)
@@ -397,18 +400,18 @@ class CardView(QWidget):
                 db=options.deviation(update.delta_B_deg, 2),
                 dc=options.deviation(update.delta_C_deg, 2),
             ),
-            verdicts[update.verdict].format(off=off, tol=tolerance),
         ]
         self.update_text.setText("\n".join(lines))
-        self.update_text.setProperty("warn", not update.extends_validity)
+        self.update_verdict.setText(verdicts[update.verdict].format(off=off, tol=tolerance))
+        self.update_verdict.setProperty("warn", not update.extends_validity)
         self._restyle(self._palettes.colours)
 
     def _step_picked(self) -> None:
         self.step_changed.emit(int(self.step.currentData()))
 
     def _restyle(self, colours: Colours) -> None:
-        update_warn = bool(self.update_text.property("warn"))
-        self.update_text.setStyleSheet(
+        update_warn = bool(self.update_verdict.property("warn"))
+        self.update_verdict.setStyleSheet(
             f"color: {colours.warning}; font-weight: bold;" if update_warn else ""
         )
         warn = bool(self.validity.property("warn"))

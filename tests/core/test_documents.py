@@ -134,7 +134,7 @@ CARD = {
         ({"version": 0}, "not a version"),
         ({"version": "1"}, "version number"),
         ({"date": "1899-12-31"}, "outside 1900–2100"),
-        ({"valid_until": "2026-12-12"}, "before the card's date"),
+        ({"valid_until": "2101-01-01"}, "outside 1900–2100"),
         ({"update": 2.0}, "update: expected an object"),
         ({"correctors": {"b_magnets": 5}}, "correctors.b_magnets: expected an object"),
         ({"correctors": {"b_magnets": {"count": "x"}}}, "correctors.b_magnets.count"),

@@ -98,3 +98,12 @@ def test_shore_readings_are_averaged_with_their_spread() -> None:
 def test_no_forces() -> None:
     with pytest.raises(InputError, match="no deflector readings"):
         fit_lambda([Observation(0.0, 1.0)], 40.0)
+
+
+def test_readings_beyond_any_deflector_are_refused_without_overflow() -> None:
+    with pytest.raises(InputError, match="no deflector reading"):
+        shore_reading([1e308, 1e308])  # the mean would overflow
+    with pytest.raises(InputError, match="times the shore reading"):
+        fit_lambda([Observation(0.0, 1.0, 1e308)], 1e-308)
+    with pytest.raises(InputError, match="times the shore reading"):
+        fit_lambda([Observation(0.0, 1.0, 0.1)], 44.0)  # a reading of another instrument

@@ -42,7 +42,7 @@ from compass_gui.store.log import DATABASE_NAME, CompassLog
 ROOT = Path(__file__).resolve().parents[2]
 DRIVER = "tests.faults.scripted_survey"
 TRIGGER_TIMEOUT_S = 30.0  # a driver that has not acknowledged by then is stuck
-OPEN_WINDOW_S = 0.12  # READY → OPEN on a new folder: ~0.1 s here, the demonstration seeded
+OPEN_WINDOW_S = 0.08  # READY → OPEN on a new folder: 0.05–0.1 s here (the demonstration seeded)
 START_WINDOW_S = 0.015  # READY → first SURVEY line on an existing log: ~0.01 s (open, resume)
 ENTERING_DELAY_S = 1.2  # after the first ACK: a few surveys' worth of typing
 FINISH_WINDOW_S = 0.012  # finish() takes 3–10 ms: kills land before, inside and after its commit
@@ -415,7 +415,7 @@ def run_campaign(tmp_path: Path, seed: int, kills: int) -> Stats:
 
 
 def test_sigkill_while_entering_surveys(tmp_path: Path) -> None:
-    """The default run: 22 kills (~30 s on the 2-core machine)."""
+    """The default run: 22 kills, 14–30 s on the shared 2-core machine (one process start ~0.3 s)."""
     stats = run_campaign(tmp_path, seed=8, kills=22)
     print("\n" + stats.report())
     assert stats.kills >= 22
@@ -423,7 +423,7 @@ def test_sigkill_while_entering_surveys(tmp_path: Path) -> None:
 
 @pytest.mark.slow
 def test_sigkill_many_times(tmp_path: Path) -> None:
-    """The long run: 200 kills."""
+    """The long run: 200 kills, about 3½ minutes."""
     stats = run_campaign(tmp_path, seed=80, kills=200)
     print("\n" + stats.report())
     assert stats.kills >= 200

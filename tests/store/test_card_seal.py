@@ -116,3 +116,38 @@ def test_cards_of_an_older_log_are_sealed_when_it_is_opened(tmp_path: Path) -> N
         for card_id in ids:
             card = log.card(card_id)
             assert card.seal == card_seal(card.coefficients)
+
+
+@pytest.mark.parametrize(
+    ("column", "value"),
+    [
+        ("update_record", '{"compass": NaN}'),
+        ("update_record", "not json"),
+        ("correctors", '{"b_magnets": {"count": "many"}}'),
+        ("issued", "last Tuesday"),
+        ("lambda", 7.5),
+        ("coef_b", "abc"),
+        ("seal", "[NaN"),
+    ],
+)
+def test_a_stored_value_that_cannot_be_read_marks_the_card_damaged(
+    workspace: Workspace, column: str, value: object
+) -> None:
+    card = _demo_cards(workspace)[-1]
+    workspace.log._db.execute(f"UPDATE card SET {column} = ? WHERE id = ?", (value, card.id))
+    cards = _demo_cards(workspace)  # the log still lists every card…
+    assert len(cards) == 3
+    with pytest.raises(DamagedCardError, match="damaged"):  # …but this one is never used
+        workspace.card_context(card.id)
+    assert len(workspace.history(card.compass_id).points) == 2  # not drawn as zeros
+    workspace.tree()  # the navigator is built all the same
+
+
+def test_a_reading_stored_as_nan_refuses_the_card_not_the_program(workspace: Workspace) -> None:
+    card = _demo_cards(workspace)[0]
+    workspace.log._db.execute(
+        "UPDATE observation SET forces = '[NaN]' WHERE survey_id = ? AND phase = 'residual'",
+        (card.survey_id,),
+    )
+    with pytest.raises(DamagedCardError, match="cannot be read"):
+        workspace.card_context(card.id)

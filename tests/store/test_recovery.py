@@ -104,7 +104,9 @@ def test_a_damaged_log_is_set_aside_a_fresh_one_opens_and_the_backup_brings_the_
         # the files, renamed whole: nothing deleted, nothing changed (the -shm is SQLite's
         # scratch index, rebuilt from the journal when it connects; it holds no data)
         after = _files(folder)
-        moved = {DATABASE_NAME + p.name.removeprefix(report.damaged.name): p for p in report.set_aside}
+        moved = {
+            DATABASE_NAME + p.name.removeprefix(report.damaged.name): p for p in report.set_aside
+        }
         assert set(before) <= set(moved) | {"compass-log.lock"}
         for name, path in moved.items():
             if name.endswith("-shm"):
@@ -237,9 +239,8 @@ def test_restore_round_trip_and_undo(tmp_path: Path) -> None:
         log.restore(safety)
         assert [v.name for v in log.vessels()] == ["Made after the backup"]
         log.add_vessel(Vessel("Still writable"))  # the connection and lock stayed
-    with pytest.raises(LogLockedError):  # nobody else got in during the restore
-        with CompassLog.open(tmp_path), CompassLog.open(tmp_path):
-            pass
+    with CompassLog.open(tmp_path), pytest.raises(LogLockedError):  # the lock works as before
+        CompassLog.open(tmp_path)
 
 
 def test_a_damaged_backup_is_not_restored_and_changes_nothing(tmp_path: Path) -> None:

@@ -98,9 +98,11 @@ def test_an_injected_full_disk_is_told_in_words_and_the_same_write_succeeds_afte
     log: CompassLog,
 ) -> None:
     before = log.vessels()
-    with inject_fault("database or disk is full", on="write") as fault:
-        with pytest.raises(StoreError) as failed:
-            log.add_vessel(Vessel("Saved later"))
+    with (
+        inject_fault("database or disk is full", on="write") as fault,
+        pytest.raises(StoreError) as failed,
+    ):
+        log.add_vessel(Vessel("Saved later"))
     assert fault.raised == 1
     error = failed.value
     assert isinstance(error, LogWriteError) and isinstance(error, sqlite3.OperationalError)
@@ -114,10 +116,13 @@ def test_an_injected_full_disk_is_told_in_words_and_the_same_write_succeeds_afte
 
 def test_a_failed_commit_is_rolled_back_and_the_log_carries_on(log: CompassLog) -> None:
     before = log.vessels()
-    with inject_fault("database or disk is full", on="commit"), pytest.raises(LogWriteError):
-        with log.transaction():
-            log.add_vessel(Vessel("First of two"))
-            log.add_vessel(Vessel("Second of two"))
+    with (
+        inject_fault("database or disk is full", on="commit"),
+        pytest.raises(LogWriteError),
+        log.transaction(),
+    ):
+        log.add_vessel(Vessel("First of two"))
+        log.add_vessel(Vessel("Second of two"))
     assert not log._db.in_transaction  # rolled back, not left hanging
     assert log.vessels() == before and log.check() == ""
     with log.transaction():
@@ -141,12 +146,14 @@ def test_each_failure_is_told_in_plain_words_with_the_file(
     log: CompassLog, message: str, on: str, kind: type[Exception], words: str
 ) -> None:
     error = sqlite3.DatabaseError if "database" in message and on == "read" else None
-    with inject_fault(message, on=on, error=error or sqlite3.OperationalError):
-        with pytest.raises(kind) as failed:
-            if on == "read":
-                log.vessels()
-            else:
-                log.add_vessel(Vessel("Not saved"))
+    with (
+        inject_fault(message, on=on, error=error or sqlite3.OperationalError),
+        pytest.raises(kind) as failed,
+    ):
+        if on == "read":
+            log.vessels()
+        else:
+            log.add_vessel(Vessel("Not saved"))
     assert words in str(failed.value) and str(log.path) in str(failed.value)
     assert isinstance(failed.value, StoreError)
     assert (error or sqlite3.OperationalError) in type(failed.value).__mro__

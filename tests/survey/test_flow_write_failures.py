@@ -90,3 +90,22 @@ def test_finishing_on_a_full_disk_leaves_the_survey_open_and_cardless(
     card = flow.finish()
     assert flow.log.survey(flow.survey.id).status == "finished" and card.survey_id == flow.survey.id
     assert json.dumps(card.coefficients.degrees())  # a real card
+
+
+def test_a_finished_survey_leaves_a_backup(flow: FullCompensationFlow) -> None:
+    readings = SHIP.readings_by_compass([float(h) for h in range(0, 360, 45)])
+    flow.set_field("observer", "A. Adjuster")
+    flow.skip_airy()
+    for heading, deviation in zip(readings.compass_deg, readings.deviation_deg, strict=True):
+        flow.set_entry(
+            "swing",
+            ObservationEntry("direct", {"compass": f"{heading}", "deviation": f"{deviation:.6f}"}),
+        )
+        flow.add_swing()
+    before = len(flow.log.backups())
+    card = flow.finish()
+    backups = flow.log.backups()
+    assert len(backups) == before + 1
+    with CompassLog.open(flow.log.folder / "restored", lock=False) as other:
+        other.restore(backups[0])
+        assert [c.id for c in other.cards(flow.compass.id)][-1] == card.id

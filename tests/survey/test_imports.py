@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import datetime as dt
 import json
+import math
 from pathlib import Path
 
 import pytest
@@ -137,3 +138,38 @@ def test_reading_a_file_needs_no_log(tmp_path: Path) -> None:
     path.write_text(json.dumps(CARD), encoding="utf-8")
     read = read_import(path)  # what runs off the GUI thread
     assert read.name == "card.json" and read.document.vessel.name == "Baltic Trader"
+
+
+def test_a_card_issued_already_expired_reads_back(workspace: Workspace, tmp_path: Path) -> None:
+    # an update that left the compass out of tolerance keeps the expiry of the card it updated
+    path = tmp_path / "expired.json"
+    path.write_text(
+        json.dumps(CARD | {"date": "2026-12-10", "valid_until": "2026-12-01", "kind": "update"}),
+        encoding="utf-8",
+    )
+    read = read_import(path)
+    assert read.document.card.valid_until == dt.date(2026, 12, 1)
+
+
+def test_an_old_cards_table_is_kept_beside_the_fitted_curve(
+    workspace: Workspace, tmp_path: Path
+) -> None:
+    table = [
+        {
+            "compass": h,
+            "deviation": round(1.5 * math.sin(math.radians(h)), 1),
+        }
+        for h in range(0, 360, 30)
+    ]
+    table[3]["deviation"] += 2.0  # a misprint on the old card at 090°
+    document = {k: v for k, v in CARD.items() if k != "coefficients"} | {"table": table}
+    path = tmp_path / "old.json"
+    path.write_text(json.dumps(document), encoding="utf-8")
+    result = workspace.import_file(path)
+    card = result.card
+    assert card is not None
+    assert "Converted from an old card's table of 12 headings" in card.notes
+    assert "⚠ The old table departs from a deviation curve" in card.notes
+    context = workspace.card_context(card.id)
+    assert [o.compass_deg for o in context.observations] == [float(h) for h in range(0, 360, 30)]
+    assert workspace.log.observations(card.survey_id)[0].source == "old table"

@@ -5,6 +5,8 @@ from __future__ import annotations
 import datetime as dt
 import math
 
+from pytestqt.qtbot import QtBot
+
 from compass_gui.core import Ship
 from compass_gui.core.records import Card, Compass, UpdateRecord, Vessel
 from compass_gui.core.single import single_heading_update
@@ -49,12 +51,12 @@ def test_an_update_that_left_the_compass_out_of_tolerance_says_so(window: MainWi
     )  # fmt: skip
     _show(window, update)
     view = window.card_view
-    text = view.update_text.text()
+    text = view.update_verdict.text()
     assert "needs adjusting" in text and "NOT extended" in text
     assert "Within tolerance" not in text
     assert f"{result.table_change_deg:.1f}°" in text and "(tolerance 1°)" in text
     assert "The compass needs adjusting" in view.validity.text()
-    assert view.update_text.property("warn") is True
+    assert view.update_verdict.property("warn") is True
     # History: B and C as found against the card in force before, 2.8° beyond the 1° tolerance
     point = window.workspace.history(compass.id).points[-1]
     assert point.drifted == ("C",)
@@ -83,3 +85,84 @@ def test_a_damaged_card_is_neither_shown_nor_printed(window: MainWindow) -> None
     # the card before it is whole and still shown
     _show(window, cards[0])
     assert window.context is not None and window.context.card.id == cards[0].id
+
+
+def test_the_update_wizard_not_moving_the_correctors_issues_a_card_that_says_so(
+    window: MainWindow, qtbot: QtBot
+) -> None:
+    from tests.ui.test_wizards import (
+        SHIP,
+        _fill,
+        _finish,
+        _new_compass,
+        _next,
+        _page,
+        _start,
+        _tick,
+        _type,
+    )
+
+    valid = dt.date.today() + dt.timedelta(days=65)
+    _new_compass(
+        window,
+        Card(None, dt.date.today() - dt.timedelta(days=300), "full", SHIP.coefficients(),
+             SHIP.lam, valid_until=valid),
+    )  # fmt: skip
+    storm = SHIP.with_correctors(dQ=math.radians(-2.5) * SHIP.lam * SHIP.H)
+    reading = storm.readings_by_compass([10.0])
+    wizard = _start(window, "update")
+    _type(qtbot, _page(wizard, "start").observer, "Second officer")
+    _next(qtbot, wizard)
+    _type(qtbot, _page(wizard, "shore").readings, f"{reading.shore_force:.6f}")
+    _next(qtbot, wizard)
+    page = _page(wizard, "observation")
+    _fill(qtbot, page.editor, compass="010", deviation=f"{reading.deviation_deg[0]:.8f}",
+          readings=f"{reading.force[0]:.8f}")  # fmt: skip
+    _next(qtbot, wizard)
+    assert "Beyond tolerance" in _page(wizard, "result").decision.text()
+    _next(qtbot, wizard)
+    page = _page(wizard, "adjust")
+    _tick(qtbot, page.not_moved)
+    _next(qtbot, wizard)
+    _next(qtbot, wizard)  # no check observation
+    page = _page(wizard, "finish")
+    assert "NEEDS ADJUSTING" in page.summary.text()
+    assert valid.isoformat() in page.summary.text()  # the old expiry, not a year from now
+    with qtbot.waitSignal(wizard.card_made) as made:
+        _finish(qtbot, wizard)
+    card: Card = made.args[0]
+    assert card.valid_until == valid and card.update.verdict == "not_adjusted"
+    assert "needs adjusting" in window.card_view.update_verdict.text()
+
+
+def test_the_fit_page_says_when_the_card_will_have_no_lambda(
+    window: MainWindow, qtbot: QtBot
+) -> None:
+    from compass_gui.survey.entries import ObservationEntry
+    from compass_gui.survey.full import CHECKLIST, FullCompensationFlow
+    from compass_gui.ui.wizards.full_wizard import FullWizard
+
+    compass = _compass(window, "No Deflector")
+    flow = FullCompensationFlow.start(window.workspace.log, compass.id)
+    flow.set_field("observer", "A. Adjuster")
+    for key, _ in CHECKLIST:
+        flow.tick(key)
+    flow.skip_airy()
+    ship = Ship.example("compensated")
+    readings = ship.readings_by_compass([float(h) for h in range(0, 360, 40)])
+    for heading, deviation in zip(readings.compass_deg, readings.deviation_deg, strict=True):
+        flow.set_entry(
+            "swing",
+            ObservationEntry("direct", {"compass": f"{heading}", "deviation": f"{deviation:.6f}"}),
+        )
+        flow.add_swing()
+    flow.go_to("fit")
+    wizard = FullWizard(flow, window.palettes, window)
+    qtbot.addWidget(wizard)
+    wizard.show()
+    page = wizard.currentPage()
+    assert page.page_name == "fit"
+    assert "No λ" in page.numbers.text() and "λ from the deflector" in page.numbers.text()
+    wizard.reject()
+    card = flow.finish()
+    assert card.lam is None and "single-heading updates need it" in card.notes

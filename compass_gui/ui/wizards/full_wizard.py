@@ -23,7 +23,6 @@ from compass_gui.core.angles import format_deviation, format_heading
 from compass_gui.core.coefficients import COEFFICIENT_NAMES, ShieldingConstants
 from compass_gui.core.errors import CompassError, InputError
 from compass_gui.core.records import Correctors, MagnetSet
-from compass_gui.store import StoreError
 from compass_gui.store.settings import RESIDUAL_TOLERANCE_DEG
 from compass_gui.survey.full import (
     AIRY_SEQUENCE,
@@ -31,6 +30,7 @@ from compass_gui.survey.full import (
     RESIDUAL_HEADINGS_NEEDED,
     FullCompensationFlow,
 )
+from compass_gui.survey.workspace import StoreError
 from compass_gui.ui.palettes import PaletteManager
 from compass_gui.ui.plots import DeviationPlot
 from compass_gui.ui.text import escape

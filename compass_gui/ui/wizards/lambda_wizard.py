@@ -11,8 +11,8 @@ from compass_gui.core.angles import format_deviation, format_heading
 from compass_gui.core.errors import CompassError, InputError
 from compass_gui.core.model import DeviationModel
 from compass_gui.core.shielding import LAMBDA_REQUIRED_REL
-from compass_gui.store import StoreError
 from compass_gui.survey.shielding_flow import SHIP_HEADINGS_NEEDED, LambdaFlow
+from compass_gui.survey.workspace import StoreError
 from compass_gui.ui.palettes import PaletteManager
 from compass_gui.ui.plots import style_axes
 from compass_gui.ui.text import escape
