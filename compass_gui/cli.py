@@ -594,66 +594,28 @@ COMMANDS: dict[str, tuple[Handler, Callable[[Document], str]]] = {
 }
 
 
-def _step(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(
-            f"the step must be a number of degrees, got {text!r}"
-        ) from None
-    if not math.isfinite(value) or not 0.1 <= value <= 90.0:
-        raise argparse.ArgumentTypeError(f"the step must be between 0.1 and 90 degrees, got {text}")
-    return value
+def _ranged(
+    convert: Callable[[str], float], what: str, kind: str, low: float, high: float, between: str
+) -> Callable[[str], Any]:
+    """An argparse type: ``convert`` the text, refuse it outside [low, high] with one line."""
+
+    def parse(text: str) -> Any:
+        try:
+            value = convert(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{what} must be {kind}, got {text!r}") from None
+        if not (math.isfinite(value) and low <= value <= high):
+            raise argparse.ArgumentTypeError(f"{what} must be between {between}, got {text}")
+        return value
+
+    return parse
 
 
-def _trials(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(
-            f"the number of trials must be a whole number, got {text!r}"
-        ) from None
-    if not 2 <= value <= 100_000_000:
-        raise argparse.ArgumentTypeError(
-            f"the number of trials must be between 2 and 10⁸, got {text}"
-        )
-    return value
-
-
-def _seed(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"the seed must be a whole number, got {text!r}") from None
-    if not 0 <= value < 2**64:
-        raise argparse.ArgumentTypeError(f"the seed must be between 0 and 2⁶⁴ − 1, got {text}")
-    return value
-
-
-def _headings(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(
-            f"the number of headings must be a whole number, got {text!r}"
-        ) from None
-    if not 4 <= value <= 360:
-        raise argparse.ArgumentTypeError(
-            f"the number of headings must be between 4 and 360, got {text}"
-        )
-    return value
-
-
-def _noise(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(
-            f"the noise must be a number of degrees, got {text!r}"
-        ) from None
-    if not math.isfinite(value) or not 0.0 <= value <= 10.0:
-        raise argparse.ArgumentTypeError(f"the noise must be between 0 and 10 degrees, got {text}")
-    return value
+_step = _ranged(float, "the step", "a number of degrees", 0.1, 90.0, "0.1 and 90 degrees")
+_trials = _ranged(int, "the number of trials", "a whole number", 2, 10**8, "2 and 10⁸")
+_seed = _ranged(int, "the seed", "a whole number", 0, 2**64 - 1, "0 and 2⁶⁴ − 1")
+_headings = _ranged(int, "the number of headings", "a whole number", 4, 360, "4 and 360")
+_noise = _ranged(float, "the noise", "a number of degrees", 0.0, 10.0, "0 and 10 degrees")
 
 
 def build_parser() -> argparse.ArgumentParser:

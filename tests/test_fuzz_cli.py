@@ -235,3 +235,72 @@ def test_check_run_notices_nan() -> None:
     with pytest.raises(AssertionError):
         json.loads('{"lambda": NaN}', parse_constant=_no_constants)
     assert math.isfinite(1e308)
+
+
+# --- valid documents of simulated ships: exit 0, and the answer is the ship's -------------------
+
+
+def _ship_documents(command: str, data: st.DataObject) -> tuple[dict[str, Any], dict[str, float]]:
+    """A document ``command`` must answer, and what the answer must be (the simulated truth)."""
+    from tests.core.strategies import ships, spread_headings
+
+    ship = data.draw(ships(max_bc_deg=6.0), "ship")
+    truth = ship.coefficients().degrees()
+    headings = data.draw(spread_headings(min_count=8, max_count=16), "headings")
+    r = ship.readings_by_compass(headings)
+    rows = [
+        {"compass": round(float(c), 9), "deviation": float(d), "force": float(f)}
+        for c, d, f in zip(r.compass_deg, r.deviation_deg, r.force, strict=True)
+    ]
+    card = {"coefficients": truth, "lambda": ship.lam}
+    if command == "fit":
+        return {"observations": rows, "shore_force": r.shore_force}, truth | {"lambda": ship.lam}
+    if command == "lambda":
+        return {"card": card, "observations": rows, "shore_force": r.shore_force}, {
+            "lambda": ship.lam
+        }
+    if command == "table":
+        return card, truth
+    # update: B and C moved by up to 3° since the card; one heading observed
+    dB, dC = data.draw(st.floats(-3, 3), "dB"), data.draw(st.floats(-3, 3), "dC")
+    moved = ship.with_correctors(
+        dP=math.radians(dB) * ship.lam * ship.H, dQ=math.radians(dC) * ship.lam * ship.H
+    )
+    heading = data.draw(st.floats(0, 359.9), "heading")
+    one = moved.readings_by_compass([heading])
+    observation = {
+        "compass": heading, "deviation": float(one.deviation_deg[0]),
+        "force": float(one.force[0]), "shore_force": one.shore_force,
+    }  # fmt: skip
+    return {"card": card, "observation": observation}, moved.coefficients().degrees()
+
+
+def fuzz_valid(command: str, tmp: Path, data: st.DataObject) -> None:
+    document, expected = _ship_documents(command, data)
+    code, result = check_run([command, _write(tmp, document), "--json"])
+    assert code == 0
+    for name, value in expected.items():
+        if name == "lambda":
+            assert result["lambda"] == pytest.approx(value, abs=1e-6)
+        elif command == "update":
+            if name in ("B", "C"):  # the others come from the card
+                assert result[name] == pytest.approx(value, abs=1e-4), name
+        else:
+            assert result["coefficients"][name] == pytest.approx(value, abs=1e-4), name
+
+
+@pytest.mark.parametrize("command", ["fit", "lambda", "table", "update"])
+@settings(FAST, max_examples=25)
+@given(data=st.data())
+def test_valid_documents_get_the_ships_answer(command: str, tmp: Path, data: st.DataObject) -> None:
+    fuzz_valid(command, tmp, data)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("command", ["fit", "lambda", "table", "update"])
+@settings(FAST, max_examples=SLOW_EXAMPLES)
+@given(data=st.data())
+def test_valid_documents_get_the_ships_answer_slow(
+    command: str, tmp: Path, data: st.DataObject
+) -> None:
+    fuzz_valid(command, tmp, data)

@@ -33,7 +33,8 @@ DEMO_NAME = "Demonstration vessel"
 _SEED = 20260314
 
 
-def _demo_ship() -> Ship:
+def demo_ship() -> Ship:
+    """The demonstration vessel's ship (λ 0.88, B +1.1°, C −0.8°): its card fits it."""
     lam_h = (1.0 + (-0.10 - 0.14) / 2.0) * 19.5
     return Ship(
         a=-0.10,
@@ -54,7 +55,7 @@ def seed_demo(log: CompassLog, today: dt.date | None = None) -> Vessel:
     """Add the demonstration vessel, its compass, surveys and cards."""
     today = today or dt.date.today()
     rng = np.random.default_rng(_SEED)
-    ship = _demo_ship()
+    ship = demo_ship()
     with log.transaction():
         vessel = log.add_vessel(Vessel(DEMO_NAME, "", "DEMO", demo=True))
         compass = log.add_compass(

@@ -94,7 +94,7 @@ def wizard_screenshots(window) -> list[Path]:  # type: ignore[no-untyped-def]
 
     from compass_gui.core import Ship
     from compass_gui.core.records import Compass, MagnetSet, Vessel
-    from compass_gui.survey.demo import _demo_ship
+    from compass_gui.survey.demo import demo_ship
     from compass_gui.survey.entries import ObservationEntry
     from compass_gui.survey.full import AIRY_SEQUENCE, CHECKLIST, FullCompensationFlow
     from compass_gui.survey.shielding_flow import LambdaFlow
@@ -116,7 +116,7 @@ def wizard_screenshots(window) -> list[Path]:  # type: ignore[no-untyped-def]
 
     # the single-heading update on the demonstration compass, after a storm
     demo_compass = [c for v in log.vessels() if v.demo for c in log.compasses(v.id)][0]
-    ship = _demo_ship()
+    ship = demo_ship()
     storm = ship.with_correctors(
         dP=math.radians(1.9) * ship.lam * ship.H, dQ=math.radians(-1.3) * ship.lam * ship.H
     )
@@ -245,7 +245,7 @@ def wizard_screenshots(window) -> list[Path]:  # type: ignore[no-untyped-def]
     full.abandon()
 
     # λ from the deflector on the demonstration compass
-    ship = _demo_ship()
+    ship = demo_ship()
     lam_flow = LambdaFlow.start(log, demo_compass.id)
     lam_flow.set_field("observer", "Chief officer")
     lam_flow.leave("start")

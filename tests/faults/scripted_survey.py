@@ -39,6 +39,7 @@ from compass_gui.core.procedures import CHECKLIST
 from compass_gui.core.records import MagnetSet
 from compass_gui.core.simulator import Ship
 from compass_gui.store.log import CompassLog
+from compass_gui.survey.demo import demo_ship
 from compass_gui.survey.entries import ObservationEntry
 from compass_gui.survey.flow import SurveyFlow
 from compass_gui.survey.full import AiryInstruction, FullCompensationFlow
@@ -64,24 +65,6 @@ def say(*words: object) -> None:
     print(*words, flush=True)
 
 
-def _base_ship() -> Ship:
-    """A ship like the demonstration's (λ 0.88, B +1.1°, C −0.8°), so its card fits it."""
-    lam_h = (1.0 + (-0.10 - 0.14) / 2.0) * 19.5
-    return Ship(
-        a=-0.10,
-        b=0.004,
-        c=0.011,
-        d=0.009,
-        e=-0.14,
-        f=-0.007,
-        P=math.radians(1.1) * lam_h - 0.011 * 44.0,
-        Q=math.radians(-0.8) * lam_h + 0.007 * 44.0,
-        H=19.5,
-        Z=44.0,
-        deflector_scale=2.3,
-    )
-
-
 def _heading_text(value: float) -> str:
     return f"{round(value, 1) % 360.0:05.1f}"
 
@@ -93,7 +76,7 @@ class ScriptedUser:
         self.log = log
         self.compass_id = compass_id
         self.seed = seed
-        self.base = _base_ship()
+        self.base = demo_ship()  # the demonstration card fits it
 
     # --- what is typed: the same for a survey whichever process types it ------------
 

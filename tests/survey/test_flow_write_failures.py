@@ -29,6 +29,19 @@ def flow(tmp_path: Path) -> FullCompensationFlow:
     log.close()
 
 
+def _swing(flow: FullCompensationFlow) -> None:
+    """The residual swing on eight headings, Airy's sequence skipped: ready to finish."""
+    readings = SHIP.readings_by_compass([float(h) for h in range(0, 360, 45)])
+    flow.set_field("observer", "A. Adjuster")
+    flow.skip_airy()
+    for heading, deviation in zip(readings.compass_deg, readings.deviation_deg, strict=True):
+        flow.set_entry(
+            "swing",
+            ObservationEntry("direct", {"compass": f"{heading}", "deviation": f"{deviation:.6f}"}),
+        )
+        flow.add_swing()
+
+
 def _stored_state(flow: FullCompensationFlow) -> dict[str, object]:
     return flow.log.survey(flow.survey.id).state
 
@@ -69,15 +82,7 @@ def test_an_observation_on_a_full_disk_is_refused_whole_and_the_entry_stays(
 def test_finishing_on_a_full_disk_leaves_the_survey_open_and_cardless(
     flow: FullCompensationFlow,
 ) -> None:
-    readings = SHIP.readings_by_compass([float(h) for h in range(0, 360, 45)])
-    flow.set_field("observer", "A. Adjuster")
-    flow.skip_airy()
-    for heading, deviation in zip(readings.compass_deg, readings.deviation_deg, strict=True):
-        flow.set_entry(
-            "swing",
-            ObservationEntry("direct", {"compass": f"{heading}", "deviation": f"{deviation:.6f}"}),
-        )
-        flow.add_swing()
+    _swing(flow)
     cards_before = len(flow.log.cards(flow.compass.id))
     # the card and the survey's end are written, then the commit fails: neither stays
     with (
@@ -93,15 +98,7 @@ def test_finishing_on_a_full_disk_leaves_the_survey_open_and_cardless(
 
 
 def test_a_finished_survey_leaves_a_backup(flow: FullCompensationFlow) -> None:
-    readings = SHIP.readings_by_compass([float(h) for h in range(0, 360, 45)])
-    flow.set_field("observer", "A. Adjuster")
-    flow.skip_airy()
-    for heading, deviation in zip(readings.compass_deg, readings.deviation_deg, strict=True):
-        flow.set_entry(
-            "swing",
-            ObservationEntry("direct", {"compass": f"{heading}", "deviation": f"{deviation:.6f}"}),
-        )
-        flow.add_swing()
+    _swing(flow)
     before = len(flow.log.backups())
     card = flow.finish()
     backups = flow.log.backups()

@@ -66,6 +66,18 @@ def _drive(flow: UpdateFlow, ship: Ship, heading: float) -> None:
     flow.leave("observation")
 
 
+def _decide(
+    log: CompassLog, compass_id: int, storm: Ship, heading: float, adjusted: str
+) -> UpdateFlow:
+    """An update on ``storm`` beyond tolerance, the correctors moved (``"yes"``) or not (``"no"``)."""
+    flow = UpdateFlow.start(log, compass_id, now=NOW)
+    _drive(flow, storm, heading)
+    flow.leave("result")
+    flow.set_field("adjusted", adjusted)
+    flow.leave("adjust")
+    return flow
+
+
 def test_storm_moved_b_and_c_then_restored(log: CompassLog) -> None:
     compass_id = _compass_with_card(log)
     storm = SHIP.with_correctors(
@@ -121,11 +133,7 @@ def test_within_tolerance_skips_the_adjustment(log: CompassLog) -> None:
 def test_not_adjusting_issues_a_table_with_b_and_c_as_found(log: CompassLog) -> None:
     compass_id = _compass_with_card(log)
     storm = SHIP.with_correctors(dQ=math.radians(3.0) * SHIP.lam * SHIP.H)
-    flow = UpdateFlow.start(log, compass_id, now=NOW)
-    _drive(flow, storm, 10.0)
-    flow.leave("result")
-    flow.set_field("adjusted", "no")
-    flow.leave("adjust")
+    flow = _decide(log, compass_id, storm, 10.0, "no")
     card = flow.finish()
     assert card.coefficients.degrees()["C"] == pytest.approx(
         storm.coefficients().degrees()["C"], abs=1e-6
@@ -148,31 +156,21 @@ def test_an_unadjusted_update_may_get_a_short_provisional_validity(log: CompassL
     log.set_setting(PROVISIONAL_VALIDITY_DAYS, 14)
     compass_id = _compass_with_card(log)
     storm = SHIP.with_correctors(dQ=math.radians(3.0) * SHIP.lam * SHIP.H)
-    flow = UpdateFlow.start(log, compass_id, now=NOW)
-    _drive(flow, storm, 10.0)
-    flow.leave("result")
-    flow.set_field("adjusted", "no")
-    flow.leave("adjust")
+    flow = _decide(log, compass_id, storm, 10.0, "no")
     card = flow.finish()
     # the card it updates expired on 2026-12-01: a provisional validity never extends it
     assert card.valid_until == dt.date(2026, 12, 1)
     # on a card valid for months yet, the provisional validity shortens it to two weeks
-    later = UpdateFlow.start(log, _compass_with_card(log, valid_until=dt.date(2027, 6, 1)), now=NOW)
-    _drive(later, storm, 10.0)
-    later.leave("result")
-    later.set_field("adjusted", "no")
-    later.leave("adjust")
+    later = _decide(
+        log, _compass_with_card(log, valid_until=dt.date(2027, 6, 1)), storm, 10.0, "no"
+    )
     assert later.new_card().valid_until == NOW.date() + dt.timedelta(days=14)
 
 
 def test_restored_without_a_check_is_not_extended(log: CompassLog) -> None:
     compass_id = _compass_with_card(log)
     storm = SHIP.with_correctors(dP=math.radians(2.0) * SHIP.lam * SHIP.H)
-    flow = UpdateFlow.start(log, compass_id, now=NOW)
-    _drive(flow, storm, 63.0)
-    flow.leave("result")
-    flow.set_field("adjusted", "yes")
-    flow.leave("adjust")
+    flow = _decide(log, compass_id, storm, 63.0, "yes")
     flow.leave("check")  # no check observation
     card = flow.finish()
     assert card.update is not None and card.update.verdict == "unchecked"
@@ -183,11 +181,7 @@ def test_restored_without_a_check_is_not_extended(log: CompassLog) -> None:
 def test_a_check_that_does_not_confirm_is_not_extended(log: CompassLog) -> None:
     compass_id = _compass_with_card(log)
     storm = SHIP.with_correctors(dP=math.radians(4.0) * SHIP.lam * SHIP.H)
-    flow = UpdateFlow.start(log, compass_id, now=NOW)
-    _drive(flow, storm, 63.0)
-    flow.leave("result")
-    flow.set_field("adjusted", "yes")
-    flow.leave("adjust")
+    flow = _decide(log, compass_id, storm, 63.0, "yes")
     # the correctors were not really moved: 4° of B still on 090°, beyond twice M_δ (2.2°)
     check = storm.readings_by_compass(np.array([90.0]))
     flow.set_entry(

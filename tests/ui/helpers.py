@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from PySide6.QtCore import QTimer
-from PySide6.QtWidgets import QApplication, QWidget
+from PySide6.QtWidgets import QApplication, QMessageBox, QWidget
 
 
 def when_modal(handler: Callable[[QWidget], None], *, timeout_ms: int = 5000) -> list[QWidget]:
@@ -25,3 +25,16 @@ def when_modal(handler: Callable[[QWidget], None], *, timeout_ms: int = 5000) ->
 
     QTimer.singleShot(0, look)
     return seen
+
+
+def read_next_message() -> list[str]:
+    """The text of the next modal message box, which is then closed (the list fills when it shows)."""
+    texts: list[str] = []
+
+    def read(box: QWidget) -> None:
+        assert isinstance(box, QMessageBox), box
+        texts.append(box.text())
+        box.accept()
+
+    when_modal(read)
+    return texts

@@ -5,12 +5,11 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from PySide6.QtWidgets import QMessageBox, QWidget
 from pytestqt.qtbot import QtBot
 
 from compass_gui.survey.workspace import LARGE_IMPORT_BYTES
 from compass_gui.ui.main_window import MainWindow
-from tests.ui.helpers import when_modal
+from tests.ui.helpers import read_next_message
 
 
 def _large_survey(path: Path) -> int:
@@ -67,13 +66,6 @@ def test_a_card_already_in_the_log_is_refused_from_the_window(
     path = tmp_path / "card.json"
     path.write_text(json.dumps(card), encoding="utf-8")
     assert window.import_file(str(path))
-    texts: list[str] = []
-
-    def read(box: QWidget) -> None:
-        assert isinstance(box, QMessageBox)
-        texts.append(box.text())
-        box.accept()
-
-    when_modal(read)
+    texts = read_next_message()
     assert not window.import_file(str(path))
     assert texts and "already in the compass log" in texts[0] and "card.json" in texts[0]

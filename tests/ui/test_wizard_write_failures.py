@@ -36,18 +36,10 @@ def test_typing_on_a_full_disk_says_so_and_saves_when_it_can(
 
 
 def test_a_window_action_on_a_full_disk_says_what_was_not_saved(window: MainWindow) -> None:
-    from PySide6.QtWidgets import QMessageBox, QWidget
 
-    from tests.ui.helpers import when_modal
+    from tests.ui.helpers import read_next_message
 
-    texts: list[str] = []
-
-    def read(box: QWidget) -> None:
-        assert isinstance(box, QMessageBox)
-        texts.append(box.text())
-        box.accept()
-
-    when_modal(read)
+    texts = read_next_message()
     with inject_fault("database or disk is full", times=10):
         window.set_palette("night")  # the colours change; the setting could not be kept
     assert texts and "disk is full" in texts[0]

@@ -19,7 +19,7 @@ from compass_gui.survey.full import AIRY_SEQUENCE
 from compass_gui.ui.main_window import MainWindow
 from compass_gui.ui.navigator import NavigatorItem
 from compass_gui.ui.wizards.common import EntryEditor, FlowWizard
-from tests.ui.helpers import when_modal
+from tests.ui.helpers import read_next_message, when_modal
 
 DEG = 180.0 / math.pi
 SHIP = Ship.example("compensated")
@@ -206,14 +206,7 @@ def test_update_bad_entries_block_next_with_a_visible_message(
 
 def test_update_needs_lambda_on_the_card(window: MainWindow) -> None:
     _new_compass(window, Card(None, dt.date.today(), "full", SHIP.coefficients(), None))
-    texts: list[str] = []
-
-    def read(box: QWidget) -> None:
-        assert isinstance(box, QMessageBox)
-        texts.append(box.text())
-        box.accept()
-
-    when_modal(read)
+    texts = read_next_message()
     window.update_action.trigger()
     assert texts and "no λ" in texts[0]
 
