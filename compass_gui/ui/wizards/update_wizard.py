@@ -236,7 +236,7 @@ class _Result(FlowPage):
         )
         if result.within_tolerance:
             text = self.tr(
-                "<b>Within tolerance:</b> if nothing is moved the card is off by at most {change:.1f}° (tolerance {tol:g}°). No adjustment; the card's validity is extended."
+                "<b>Within tolerance:</b> if nothing is moved the card is off by at most {change:.1f}° (tolerance {tol:g}°). No adjustment; unless a check observation contradicts it, the card's validity is extended."
             )
         else:
             text = self.tr(
