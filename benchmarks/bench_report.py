@@ -17,7 +17,7 @@ from pathlib import Path
 
 
 def main() -> None:
-    from compass_gui.core.documents import Field, card_from_document, survey_from_document
+    from compass_gui.core.record_json import card_to_document
     from compass_gui.store import CompassLog
     from compass_gui.survey.demo import seed_demo
 
@@ -26,8 +26,9 @@ def main() -> None:
         vessel = seed_demo(log)
         (compass,) = log.compasses(vessel.id)
         card = log.cards(compass.id)[0]
-        card_json = log.export_card(card.id)
-        survey_json = log.export_survey(card.survey_id)
+        document = log.issued_card(card.id)
+        survey = log.survey_record(card.survey_id)
+        card_json = card_to_document(document)
         log.close()
 
         started = time.perf_counter()
@@ -36,7 +37,6 @@ def main() -> None:
         from compass_gui.report.survey import render_report
 
         print(f"import of the report modules (matplotlib): {time.perf_counter() - started:.2f} s")
-        document = card_from_document(Field(card_json))
         target = Path(folder) / "card.pdf"
 
         def card_once() -> float:
@@ -48,7 +48,6 @@ def main() -> None:
         print(
             f"card to PDF, warm: best of 5 {min(card_once() for _ in range(5)):.2f} s   target < 1 s"
         )
-        survey = survey_from_document(Field(survey_json))
         begin = time.perf_counter()
         pages = render_report(survey, document)
         write_pdf(pages, Path(folder) / "report.pdf")

@@ -159,7 +159,7 @@ def start_notices(window: MainWindow) -> None:
 
 def build_window(folder: Path) -> MainWindow:
     """Open the log (seeding the demonstration on a new one) and build the main window."""
-    from compass_gui.store.settings import PALETTE
+    from compass_gui.core.settings import PALETTE
     from compass_gui.survey.workspace import open_workspace
     from compass_gui.ui.main_window import MainWindow
     from compass_gui.ui.palettes import PaletteManager

@@ -6,7 +6,8 @@ deviation easterly positive; coefficient objects are ``{"A", "B", "C", "D",
 "E"}`` in degrees. Bad input exits with status 1 and one line on stderr that
 names the problem; bad arguments exit with status 2.
 
-This module imports the core only: never Qt, never matplotlib.
+This module imports the core, never Qt; the `card` and `report` commands import
+the printing (matplotlib) when they run, so the other commands start fast.
 """
 
 from __future__ import annotations
@@ -37,9 +38,8 @@ from compass_gui.core import (
     table_headings,
     update_errors,
 )
-from compass_gui.core.documents import (
-    Field,
-    loads,
+from compass_gui.core.errors import InputError
+from compass_gui.core.inputs import (
     old_table_departure,
     read_force,
     read_instrument_errors,
@@ -49,7 +49,7 @@ from compass_gui.core.documents import (
     read_shore,
     read_table,
 )
-from compass_gui.core.errors import InputError
+from compass_gui.core.json_fields import Field, loads
 from compass_gui.core.single import DEFAULT_UPDATE_TOLERANCE_DEG
 from compass_gui.core.swing import DEFAULT_TOLERANCE_DEG, Observation
 
@@ -380,7 +380,7 @@ def _pdf_target(args: argparse.Namespace) -> Path:
 
 def cmd_card(doc: Field, args: argparse.Namespace) -> Document:
     """The deviation card as a one-page PDF (matplotlib is imported here, only here)."""
-    from compass_gui.core.documents import card_from_document
+    from compass_gui.core.record_json import card_from_document
     from compass_gui.report.card import card_print, render_card
     from compass_gui.report.page import write_pdf
 
@@ -397,7 +397,7 @@ def cmd_card(doc: Field, args: argparse.Namespace) -> Document:
 
 def cmd_report(doc: Field, args: argparse.Namespace) -> Document:
     """The survey report as a PDF, with the card issued (``--card``) as its last page."""
-    from compass_gui.core.documents import card_from_document, survey_from_document
+    from compass_gui.core.record_json import card_from_document, survey_from_document
     from compass_gui.report.page import write_pdf
     from compass_gui.report.survey import render_report
 

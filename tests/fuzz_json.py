@@ -18,14 +18,16 @@ from typing import Any
 from hypothesis import strategies as st
 
 from compass_gui.core import ExactCoefficients
-from compass_gui.core.documents import card_to_document, survey_to_document
+from compass_gui.core.record_json import card_to_document, survey_to_document
 from compass_gui.core.records import (
     Card,
     Compass,
     Correctors,
+    IssuedCard,
     LogObservation,
     MagnetSet,
     Survey,
+    SurveyRecord,
     UpdateRecord,
     Vessel,
 )
@@ -202,7 +204,7 @@ def _exported_card() -> dict[str, Any]:
     compass = Compass(None, "standard", "Example", "M1", "4711")
     observations = [Observation(0.0, -2.0, 41.2), Observation(90.0, 1.3)]
     return card_to_document(
-        card, vessel, compass, observations, number=3, previous=(2, "2025-12-13")
+        IssuedCard(vessel, compass, card, tuple(observations), 3, (2, "2025-12-13"))
     )
 
 
@@ -239,7 +241,7 @@ def _exported_survey() -> dict[str, Any]:
     survey = Survey(None, "full", started, "finished", "Gdynia", "A. Adjuster", {"step": 2})
     vessel = Vessel("MV Example Trader", "9074729")
     compass = Compass(None, "standard", serial="4711")
-    return survey_to_document(survey, vessel, compass, log)
+    return survey_to_document(SurveyRecord(vessel, compass, survey, tuple(log)))
 
 
 EXAMPLE_DOCUMENTS: dict[str, Any] = {

@@ -32,6 +32,7 @@ from compass_gui.core.errors import InputError
 __all__ = [
     "DEVIATION_EXAMPLE",
     "HEADING_EXAMPLE",
+    "angle_difference",
     "format_deviation",
     "format_heading",
     "parse_deviation",
@@ -93,6 +94,11 @@ def wrap180(angle_deg: float) -> float:
     """Return the angle in (-180, 180]."""
     wrapped = wrap360(angle_deg)
     return wrapped - 360.0 if wrapped > 180.0 else wrapped
+
+
+def angle_difference(a_deg: float, b_deg: float) -> float:
+    """``a − b`` the short way round, in (-180, 180]: 359° and 1° are 2° apart, not 358°."""
+    return wrap180(a_deg - b_deg)
 
 
 def _clean(text: str) -> str:

@@ -29,6 +29,8 @@ __all__ = [
     "ShieldingConstants",
     "classical_eight",
     "exact_from_poisson",
+    "harmonic_deviation",
+    "harmonic_term",
 ]
 
 COEFFICIENT_NAMES = ("A", "B", "C", "D", "E")
@@ -207,3 +209,31 @@ def exact_from_poisson(
         E=(d + b) / (2 * lam),
     )
     return coefficients, lam
+
+
+_HARMONICS = {
+    "A": lambda z: 1.0,
+    "B": math.sin,
+    "C": math.cos,
+    "D": lambda z: math.sin(2.0 * z),
+    "E": lambda z: math.cos(2.0 * z),
+}
+
+
+def harmonic_term(name: str, compass_deg: float) -> float:
+    """The factor of coefficient ``name`` in A + B sin ζ' + C cos ζ' + D sin 2ζ' + E cos 2ζ'.
+
+    >>> round(harmonic_term("B", 90.0), 12)
+    1.0
+    """
+    if name not in _HARMONICS:
+        raise ValueError(f"no coefficient {name!r}")
+    return float(_HARMONICS[name](math.radians(compass_deg)))
+
+
+def harmonic_deviation(values_deg: Mapping[str, float], compass_deg: float) -> float:
+    """The five-term curve of (some of) A…E in degrees at one compass heading; a missing one is zero.
+
+    Used where only a running estimate of the harmonics is known (Airy's sequence).
+    """
+    return sum(value * harmonic_term(name, compass_deg) for name, value in values_deg.items())

@@ -1,8 +1,10 @@
 """What the compass log holds: vessels, compasses, cards, surveys, observations.
 
-Frozen value objects; the store turns them into rows and back, the documents
-module into JSON and back, and the views show them. ``id`` is None until the
-log has stored the record.
+Frozen value objects; the store turns them into rows and back,
+:mod:`compass_gui.core.record_json` into JSON files and back, and the views,
+the printer and the report take them as they are: an :class:`IssuedCard` (a
+card with its vessel, compass, swing and number) and a :class:`SurveyRecord`.
+``id`` is None until the log has stored the record.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ from typing import Any, Literal
 
 from compass_gui.core.coefficients import ExactCoefficients
 from compass_gui.core.errors import InputError
+from compass_gui.core.model import DeviationModel
 from compass_gui.core.swing import Observation
 
 __all__ = [
@@ -24,12 +27,16 @@ __all__ = [
     "Card",
     "Compass",
     "Correctors",
+    "IssuedCard",
     "LogObservation",
+    "MAIN_PHASE",
     "MagnetSet",
     "Survey",
+    "SurveyRecord",
     "UpdateRecord",
     "Vessel",
     "check_imo",
+    "main_observations",
     "phase_observations",
     "shore_values",
 ]
@@ -429,6 +436,58 @@ def phase_observations(
     ]
 
 
+# The phase whose observations a survey of each kind is made from: the card's swing, λ's readings aboard.
+MAIN_PHASE: dict[SurveyKind, str] = {"full": "residual", "lambda": "ship", "update": "update"}
+
+
+def main_observations(
+    log: Sequence[LogObservation],
+    kind: SurveyKind,
+    *,
+    need_deviation: bool = False,
+    need_force: bool = False,
+) -> list[Observation]:
+    """The observations of a survey's main phase (:data:`MAIN_PHASE`), as :func:`phase_observations`."""
+    return phase_observations(
+        log, MAIN_PHASE[kind], need_deviation=need_deviation, need_force=need_force
+    )
+
+
 def shore_values(log: Sequence[LogObservation]) -> list[float]:
     """Every shore reading of the deflector in the log (not withdrawn)."""
     return [value for o in log if o.phase == "shore" and not o.withdrawn for value in o.forces]
+
+
+@dataclass(frozen=True)
+class IssuedCard:
+    """A card with what it belongs to: one value from the log (or a file) to the views, the printer, the file.
+
+    ``observations`` are the swing (or the old card's table) it was made from;
+    ``number`` is its place among its compass's cards (1 for the first),
+    ``previous`` the (number, ISO date) of the card before it; both None when
+    a file does not say. ``table`` is an old card's table read from a file,
+    before the log keeps it as the card's observations.
+    """
+
+    vessel: Vessel
+    compass: Compass
+    card: Card
+    observations: tuple[Observation, ...] = ()
+    number: int | None = None
+    previous: tuple[int, str] | None = None
+    table: tuple[Observation, ...] = ()
+    is_current: bool = False  # the card in force for its compass in the log (never for a file)
+
+    @property
+    def model(self) -> DeviationModel:
+        return DeviationModel(self.card.coefficients)
+
+
+@dataclass(frozen=True)
+class SurveyRecord:
+    """A survey with its vessel, compass and every observation as entered: what the report and the file take."""
+
+    vessel: Vessel
+    compass: Compass
+    survey: Survey
+    log: tuple[LogObservation, ...] = ()

@@ -18,9 +18,8 @@ from matplotlib.figure import Figure
 from compass_gui import __version__
 from compass_gui.core.angles import format_deviation, format_heading
 from compass_gui.core.coefficients import COEFFICIENT_NAMES, ShieldingConstants
-from compass_gui.core.documents import CardDocument
-from compass_gui.core.model import DeviationModel, table_headings
-from compass_gui.core.records import MagnetSet
+from compass_gui.core.model import table_headings
+from compass_gui.core.records import IssuedCard, MagnetSet
 from compass_gui.report.page import Page, print_style
 
 __all__ = ["CardPrint", "card_print", "render_card"]
@@ -59,7 +58,7 @@ class CardPrint:
     by_magnetic: tuple[tuple[str, str, str], ...]
     observer: str
     notes: str
-    document: CardDocument
+    document: IssuedCard
 
 
 def _deviation(value: float) -> str:
@@ -72,7 +71,7 @@ def _magnets(magnets: MagnetSet) -> str:
 
 
 def card_print(
-    document: CardDocument,
+    document: IssuedCard,
     *,
     step_deg: int = 10,
     number: int | None = None,
@@ -80,12 +79,12 @@ def card_print(
 ) -> CardPrint:
     """The texts of the printed card; ``previous`` is (number, date) of the card an update restored.
 
-    The number and the previous card default to what the document says.
+    The number and the previous card default to what the card says.
     """
     card, vessel, compass = document.card, document.vessel, document.compass
     number = number if number is not None else document.number
     previous = previous if previous is not None else document.previous
-    model = DeviationModel(card.coefficients)
+    model = document.model
     headings = table_headings(step_deg, intercardinals=True)
     by_compass = model.table_by_compass(headings)
     by_magnetic = model.table_by_magnetic(headings)
@@ -335,7 +334,7 @@ def render_card(printed: CardPrint, paper: str = "A4") -> Figure:
 
 
 def _curve(axes: Axes, printed: CardPrint) -> None:
-    model = DeviationModel(printed.document.card.coefficients)
+    model = printed.document.model
     x = np.arange(0.0, 360.5, 1.0)
     deviation, _ = model.deviation_by_compass(x)
     axes.plot(

@@ -13,10 +13,15 @@ from matplotlib.figure import Figure
 
 from compass_gui.core.angles import format_deviation, format_heading
 from compass_gui.core.coefficients import COEFFICIENT_NAMES, ShieldingConstants
-from compass_gui.core.documents import CardDocument, SurveyDocument
 from compass_gui.core.errors import CompassError
 from compass_gui.core.procedures import AIRY_SEQUENCE, CHECKLIST
-from compass_gui.core.records import LogObservation, phase_observations, shore_values
+from compass_gui.core.records import (
+    IssuedCard,
+    LogObservation,
+    SurveyRecord,
+    main_observations,
+    shore_values,
+)
 from compass_gui.core.shielding import LAMBDA_REQUIRED_REL, fit_lambda
 from compass_gui.core.swing import fit_swing
 from compass_gui.report.card import card_print, render_card
@@ -63,8 +68,8 @@ def _observation_row(o: LogObservation) -> list[str]:
 
 
 def render_report(
-    survey: SurveyDocument,
-    card: CardDocument | None = None,
+    survey: SurveyRecord,
+    card: IssuedCard | None = None,
     *,
     card_number: int | None = None,
     previous: tuple[int, str] | None = None,
@@ -212,7 +217,7 @@ def _airy(writer: ReportWriter, state: dict[str, object], log: Sequence[LogObser
 
 
 def _swing_fit(writer: ReportWriter, log: Sequence[LogObservation]) -> None:
-    observations = phase_observations(log, "residual", need_deviation=True)
+    observations = main_observations(log, "full", need_deviation=True)
     shore = shore_values(log)
     writer.heading("Fit of the residual swing")
     if not observations:
@@ -274,9 +279,9 @@ def _swing_fit(writer: ReportWriter, log: Sequence[LogObservation]) -> None:
     writer.figure(55, lambda axes: residual_axes(axes, fit))
 
 
-def _lambda(writer: ReportWriter, log: Sequence[LogObservation], card: CardDocument | None) -> None:
+def _lambda(writer: ReportWriter, log: Sequence[LogObservation], card: IssuedCard | None) -> None:
     writer.heading("λ")
-    observations = phase_observations(log, "ship", need_force=True)
+    observations = main_observations(log, "lambda", need_force=True)
     shore = shore_values(log)
     if not observations or not shore:
         writer.paragraph("Not enough readings for λ.")
@@ -302,7 +307,7 @@ def _lambda(writer: ReportWriter, log: Sequence[LogObservation], card: CardDocum
         writer.paragraph(f"⚠ {warning}", size=8.5)
 
 
-def _update(writer: ReportWriter, card: CardDocument | None) -> None:
+def _update(writer: ReportWriter, card: IssuedCard | None) -> None:
     writer.heading("B and C on one heading")
     update = card.card.update if card else None
     if update is None:

@@ -29,22 +29,21 @@ from typing import Any, TypeVar
 
 from compass_gui.core.card_check import card_seal, check_card
 from compass_gui.core.coefficients import ExactCoefficients
-from compass_gui.core.documents import (
-    CardDocument,
-    SurveyDocument,
-    card_to_document,
-    survey_to_document,
-)
+from compass_gui.core.errors import CompassError
 from compass_gui.core.records import (
     CARD_KINDS,
     Card,
     Compass,
     Correctors,
+    IssuedCard,
     LogObservation,
     Survey,
+    SurveyRecord,
     UpdateRecord,
     Vessel,
+    main_observations,
 )
+from compass_gui.core.settings import LOG_INITIALISED, Setting
 from compass_gui.core.swing import Observation
 from compass_gui.store.backups import (
     BackupInfo,
@@ -66,7 +65,6 @@ from compass_gui.store.faults import (
 from compass_gui.store.lock import LOCK_NAME, LogLock
 from compass_gui.store.recovery import RecoveryReport, quick_check, set_aside, wal_problem
 from compass_gui.store.schema import migrate
-from compass_gui.store.settings import LOG_INITIALISED, Setting
 
 __all__ = [
     "DATABASE_NAME",
@@ -521,23 +519,36 @@ class CompassLog:
         return self.card(cursor.lastrowid)  # type: ignore[arg-type]
 
     def card_observations(self, card: Card) -> list[Observation]:
-        """The residual swing the card was made from (for the plot), if any."""
+        """The swing the card was made from (for the plot), if any; InputError for an unreadable reading."""
         if card.survey_id is None:
             return []
         survey = self.survey(card.survey_id)
-        phase = {"full": "residual", "lambda": "ship", "update": "update"}[survey.kind]
-        return [
-            Observation(o.compass_deg, o.deviation_deg, o.force)
-            for o in self.observations(card.survey_id)
-            if o.phase == phase and o.compass_deg is not None
-        ]
+        return main_observations(self.observations(card.survey_id), survey.kind)
 
-    def card_number(self, card: Card) -> tuple[int, tuple[int, str] | None]:
-        """The card's number among its compass's cards, and (number, date) of the card before it."""
-        cards = self.cards(card.compass_id)  # type: ignore[arg-type]
+    def issued_card(self, card_id: int) -> IssuedCard:
+        """The card with its vessel, compass, swing, number among its compass's cards and the one before.
+
+        Not checked here (the workspace checks it before anything shows it).
+        A swing that cannot be read (a reading stored as NaN) marks the card
+        damaged rather than failing, so that the check tells it.
+        """
+        card = self.card(card_id)
+        compass = self.compass(card.compass_id)  # type: ignore[arg-type]
+        vessel = self.vessel(compass.vessel_id)  # type: ignore[arg-type]
+        cards = self.cards(compass.id)  # type: ignore[arg-type]
         index = next(i for i, c in enumerate(cards) if c.id == card.id)
         previous = (index, cards[index - 1].issued.isoformat()) if index > 0 else None
-        return index + 1, previous
+        observations: tuple[Observation, ...] = ()
+        try:
+            observations = tuple(self.card_observations(card))
+        except CompassError as error:
+            if not card.damage:
+                card = replace(card, damage=f"the swing it was made from cannot be read ({error})")
+        # the card in force is the newest by date of issue, then by entry: the last of cards()
+        is_current = index == len(cards) - 1
+        return IssuedCard(
+            vessel, compass, card, observations, index + 1, previous, is_current=is_current
+        )
 
     # --- surveys and observations ---------------------------------------------------
 
@@ -605,19 +616,17 @@ class CompassLog:
         place: str | None = None,
         observer: str | None = None,
     ) -> None:
-        """Keep where the wizard is, so that it can resume after anything."""
-        self.survey(survey_id)
-        self._db.execute("UPDATE survey SET state = ? WHERE id = ?", (json.dumps(state), survey_id))
-        if place is not None or observer is not None:
-            current = self.survey(survey_id)
-            self._db.execute(
-                "UPDATE survey SET place = ?, observer = ? WHERE id = ?",
-                (
-                    place if place is not None else current.place,
-                    observer if observer is not None else current.observer,
-                    survey_id,
-                ),
-            )
+        """Keep where the wizard is, so that it can resume after anything.
+
+        One UPDATE (one commit) per call: it runs at every keystroke. A place
+        or observer of None keeps what the survey has.
+        """
+        cursor = self._db.execute(
+            "UPDATE survey SET state = ?, place = COALESCE(?, place), observer = COALESCE(?, observer) WHERE id = ?",
+            (json.dumps(state), place, observer, survey_id),
+        )
+        if cursor.rowcount == 0:
+            raise RecordNotFoundError(f"survey {survey_id} is not in the compass log")
 
     def finish_survey(self, survey_id: int, status: str = "finished") -> None:
         if status not in ("finished", "abandoned"):
@@ -683,21 +692,17 @@ class CompassLog:
 
     # --- import and export ------------------------------------------------------------
 
-    def export_card(self, card_id: int) -> dict[str, Any]:
-        card = self.card(card_id)
-        compass = self.compass(card.compass_id)  # type: ignore[arg-type]
-        vessel = self.vessel(compass.vessel_id)  # type: ignore[arg-type]
-        number, previous = self.card_number(card)
-        return card_to_document(
-            card, vessel, compass, self.card_observations(card), number=number, previous=previous
-        )
+    def survey_record(self, survey_id: int) -> SurveyRecord:
+        """The survey with its vessel, compass and every observation, withdrawn ones marked so.
 
-    def export_survey(self, survey_id: int) -> dict[str, Any]:
+        The report lists the withdrawn readings (marked) and the export keeps
+        them: nothing entered is lost; the computations leave them out.
+        """
         survey = self.survey(survey_id)
         compass = self.compass(survey.compass_id)  # type: ignore[arg-type]
         vessel = self.vessel(compass.vessel_id)  # type: ignore[arg-type]
-        return survey_to_document(
-            survey, vessel, compass, self.observations(survey_id, include_withdrawn=False)
+        return SurveyRecord(
+            vessel, compass, survey, tuple(self.observations(survey_id, include_withdrawn=True))
         )
 
     def _find(self, vessel: Vessel, compass: Compass) -> tuple[Vessel | None, Compass | None]:
@@ -728,12 +733,12 @@ class CompassLog:
             found_compass = self.add_compass(replace(compass, vessel_id=found.id))
         return found, found_compass
 
-    def already_imported(self, document: CardDocument | SurveyDocument) -> Card | Survey | None:
+    def already_imported(self, document: IssuedCard | SurveyRecord) -> Card | Survey | None:
         """The card (same date, kind, coefficients and λ) or survey (same kind, start and readings) already in the log."""
         _, compass = self._find(document.vessel, document.compass)
         if compass is None:
             return None
-        if isinstance(document, CardDocument):
+        if isinstance(document, IssuedCard):
             new = document.card
             for card in self.cards(compass.id):  # type: ignore[arg-type]
                 same = (card.issued, card.kind) == (new.issued, new.kind) and _close(
@@ -751,7 +756,7 @@ class CompassLog:
                     return survey
         return None
 
-    def import_card(self, document: CardDocument) -> Card:
+    def import_card(self, document: IssuedCard) -> Card:
         """Add an imported card (and its vessel and compass if new) in one transaction.
 
         The swing it was made from — or the old card's table it was converted
@@ -798,7 +803,7 @@ class CompassLog:
                 )
             )
 
-    def import_survey(self, document: SurveyDocument) -> Survey:
+    def import_survey(self, document: SurveyRecord) -> Survey:
         """Add an imported survey with every observation, in one transaction."""
         with self.transaction():
             _, compass = self._find_or_add(document.vessel, document.compass)

@@ -120,6 +120,11 @@ class ObservationEntry:
     def as_dict(self) -> dict[str, object]:
         return {"source": self.source, "texts": dict(self.texts)}
 
+    @property
+    def key(self) -> tuple[str, tuple[tuple[str, str], ...]]:
+        """The entry as a hashable value: what a result derived from it is remembered by."""
+        return self.source, tuple(sorted(self.texts.items()))
+
     @classmethod
     def from_dict(cls, data: dict[str, object] | None) -> ObservationEntry:
         data = data or {}

@@ -9,8 +9,9 @@ user is on is remembered: a flow can be resumed after anything.
 from __future__ import annotations
 
 import datetime as dt
-from collections.abc import Sequence
-from typing import Any, ClassVar
+from collections.abc import Callable, Hashable, Sequence
+from dataclasses import dataclass
+from typing import Any, ClassVar, TypeVar
 
 from compass_gui.core.card_check import check_card
 from compass_gui.core.errors import CompassError, InputError
@@ -23,13 +24,15 @@ from compass_gui.core.records import (
     phase_observations,
     shore_values,
 )
+from compass_gui.core.settings import OBSERVER, VALIDITY_DAYS
 from compass_gui.core.swing import Observation
 from compass_gui.store import StoreError
 from compass_gui.store.log import CompassLog
-from compass_gui.store.settings import OBSERVER, VALIDITY_DAYS
 from compass_gui.survey.entries import EntryCheck, ObservationEntry, Readings, parse_readings
 
-__all__ = ["FlowError", "SurveyFlow"]
+__all__ = ["FlowError", "Page", "SurveyFlow"]
+
+T = TypeVar("T")
 
 
 class FlowError(RuntimeError):
@@ -48,11 +51,40 @@ def usable_card(log: CompassLog, compass_id: int) -> tuple[Card | None, str]:
     return card, ""
 
 
+@dataclass(frozen=True)
+class Page:
+    """A page on a flow's way; ``when`` says whether the way passes it now (always if None).
+
+    The flow's tuple of pages is the one description of its navigation: Next
+    and Back both follow from it, so they cannot disagree.
+    """
+
+    name: str
+    when: Callable[[Any], bool] | None = None
+
+    def on_way(self, flow: SurveyFlow) -> bool:
+        return self.when is None or bool(self.when(flow))
+
+
+@dataclass(frozen=True)
+class _Raised:
+    """A derived result that could not be computed: the error, kept like a value."""
+
+    error: CompassError
+
+
 class SurveyFlow:
-    """Base of the three procedures. Subclasses set :attr:`KIND` and :attr:`PAGES`."""
+    """Base of the three procedures. Subclasses set :attr:`KIND` and :attr:`WAY` (PAGES follows)."""
 
     KIND: ClassVar[str] = ""
-    PAGES: ClassVar[tuple[str, ...]] = ()
+    WAY: ClassVar[tuple[Page, ...]] = ()
+    PAGES: ClassVar[tuple[str, ...]] = ()  # the names of WAY, in order
+
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        super().__init_subclass__(**kwargs)
+        if "WAY" in cls.__dict__:
+            assert cls.WAY and cls.WAY[0].when is None, "the first page is always on the way"
+            cls.PAGES = tuple(page.name for page in cls.WAY)
 
     def __init__(self, log: CompassLog, survey: Survey, *, now: dt.datetime | None = None) -> None:
         self.log = log
@@ -65,6 +97,29 @@ class SurveyFlow:
         self.card: Card | None = usable_card(log, self.compass.id)[0]  # type: ignore[arg-type]
         self._now = now
         self.unsaved = ""  # why the typed state is not in the log yet ('' when it is)
+        # what was derived, with the inputs it was derived from (see :meth:`derived`)
+        self._derived: dict[str, tuple[Hashable, object]] = {}
+        self._observations: list[LogObservation] | None = None  # this survey's, as in the log
+
+    def derived(self, name: str, key: Hashable, compute: Callable[[], T]) -> T:
+        """``compute()``, or what it gave last time for the same ``key`` (a CompassError too).
+
+        ``key`` must be made of every input the result depends on (values, not
+        versions), so that no change can leave a stale result behind: a result
+        is recomputed exactly when an input has changed.
+        """
+        cached = self._derived.get(name)
+        if cached is not None and cached[0] == key:
+            outcome = cached[1]
+        else:
+            try:
+                outcome = compute()
+            except CompassError as error:
+                outcome = _Raised(error)
+            self._derived[name] = (key, outcome)
+        if isinstance(outcome, _Raised):
+            raise outcome.error.with_traceback(None)
+        return outcome  # type: ignore[return-value]
 
     # --- starting and resuming -------------------------------------------------------
 
@@ -130,6 +185,8 @@ class SurveyFlow:
     def go_to(self, page: str) -> None:
         if page not in self.PAGES:
             raise ValueError(f"no page {page!r}")
+        if self.state.get("page") == page and not self.unsaved:
+            return  # already there and in the log: nothing to write
         self.state["page"] = page
         self.save()
 
@@ -154,11 +211,20 @@ class SurveyFlow:
         """Record what was typed on the page and not yet recorded (Next records it)."""
 
     def next_page(self, page: str) -> str:
-        """The page after ``page`` (without leaving it)."""
-        return self.PAGES[min(self.PAGES.index(page) + 1, len(self.PAGES) - 1)]
+        """The page after ``page`` on the way (``page`` itself if it is the last)."""
+        index = self.PAGES.index(page)
+        following = [p.name for p in self.WAY[index + 1 :] if p.on_way(self)]
+        return following[0] if following else page
+
+    def previous_page(self, page: str) -> str | None:
+        """The page before ``page`` on the way (None on the first page)."""
+        index = self.PAGES.index(page)
+        before = [p.name for p in self.WAY[:index] if p.on_way(self)]
+        return before[-1] if before else None
 
     def back(self) -> str:
-        previous = self.PAGES[max(self.PAGES.index(self.page) - 1, 0)]
+        """Go to the previous page on the way (the wizard's Back); returns it."""
+        previous = self.previous_page(self.page) or self.PAGES[0]
         self.go_to(previous)
         return previous
 
@@ -212,7 +278,14 @@ class SurveyFlow:
     # --- observations ------------------------------------------------------------------------
 
     def observations(self, phase: str) -> list[LogObservation]:
-        return [o for o in self.log.observations(self.survey.id) if o.phase == phase]  # type: ignore[arg-type]
+        """The phase's observations in force (read from the log once after each write of the flow)."""
+        if self._observations is None:
+            self._observations = self.log.observations(self.survey.id)  # type: ignore[arg-type]
+        return [o for o in self._observations if o.phase == phase]
+
+    def _written(self) -> None:
+        """An observation was (or may have been) written or withdrawn: read them again."""
+        self._observations = None
 
     def record(
         self, phase: str, check: EntryCheck, entry: ObservationEntry | None = None, **inputs: Any
@@ -237,15 +310,24 @@ class SurveyFlow:
             forces=check.readings.values if check.readings else (),
             note=check.warning,
         )
-        return self.log.add_observation(observation)
+        try:
+            return self.log.add_observation(observation)
+        finally:
+            self._written()
 
     def record_readings(self, phase: str, readings: Readings, note: str = "") -> LogObservation:
-        return self.log.add_observation(
-            LogObservation(self.survey.id, phase, self.now, forces=readings.values, note=note)
-        )
+        try:
+            return self.log.add_observation(
+                LogObservation(self.survey.id, phase, self.now, forces=readings.values, note=note)
+            )
+        finally:
+            self._written()
 
     def withdraw(self, observation_id: int) -> None:
-        self.log.withdraw_observation(observation_id)
+        try:
+            self.log.withdraw_observation(observation_id)
+        finally:
+            self._written()
 
     def observer_problem(self, who: str = "Observer") -> str:
         """'' if the observer's name is given (it goes on the card)."""

@@ -13,26 +13,33 @@ deflector was read.
 from __future__ import annotations
 
 import datetime as dt
-import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from typing import Any
 
-from compass_gui.core.coefficients import COEFFICIENT_NAMES
+from compass_gui.core.angles import angle_difference, wrap360
+from compass_gui.core.coefficients import COEFFICIENT_NAMES, harmonic_deviation
+from compass_gui.core.correctors import (
+    Advice,
+    advice,
+    airy_correction,
+    estimate_after_observation,
+)
 from compass_gui.core.errors import CompassError, InputError
 from compass_gui.core.model import DeviationModel
 from compass_gui.core.procedures import AIRY_SEQUENCE, CHECKLIST, AiryStep
 from compass_gui.core.records import Card, Correctors, MagnetSet
-from compass_gui.core.swing import Observation, SwingFit, fit_swing
+from compass_gui.core.settings import RESIDUAL_TOLERANCE_DEG
+from compass_gui.core.swing import Observation, Residual, SwingFit, fit_swing
 from compass_gui.store.log import CompassLog
-from compass_gui.store.settings import RESIDUAL_TOLERANCE_DEG
-from compass_gui.survey.correctors import Advice, advice
-from compass_gui.survey.entries import EntryCheck, read_entry
-from compass_gui.survey.flow import SurveyFlow
+from compass_gui.survey.entries import EntryCheck, ObservationEntry, read_entry
+from compass_gui.survey.flow import Page, SurveyFlow
 
 __all__ = [
     "AIRY_SEQUENCE",
     "CHECKLIST",
     "RESIDUAL_HEADINGS_NEEDED",
+    "AiryInstruction",
+    "AiryRecord",
     "AiryStep",
     "FullCompensationFlow",
 ]
@@ -41,24 +48,60 @@ RESIDUAL_HEADINGS_NEEDED = 8
 _OFF_STEP_WARNED_DEG = 3.0  # a step observed this far off its magnetic heading is flagged…
 _OFF_STEP_REFUSED_DEG = 15.0  # …and this far off, refused
 
-_BASIS = {
-    "A": lambda z: 1.0,
-    "B": math.sin,
-    "C": math.cos,
-    "D": lambda z: math.sin(2 * z),
-    "E": lambda z: math.cos(2 * z),
-}
+_CORRECTOR_KEY = {"B": "b_magnets", "C": "c_magnets", "D": "spheres"}
+
+
+@dataclass(frozen=True)
+class AiryRecord:
+    """One step of Airy's sequence as kept in the survey's state (``state["airy"]``).
+
+    :meth:`from_state` and :meth:`as_state` are the one place where it meets
+    the JSON state (whose keys ``state_check`` validates on import).
+    """
+
+    step: int  # index in AIRY_SEQUENCE
+    compass: float
+    deviation: float
+    confirmed: bool = False
+    observation: int | None = None  # the observation's id in the log
+    adjusted: bool = True  # False: the corrector could not be moved
+    positions: dict[str, Any] = field(default_factory=dict)
+
+    @classmethod
+    def from_state(cls, data: dict[str, Any]) -> AiryRecord:
+        return cls(
+            step=int(data["step"]),
+            compass=float(data["compass"]),
+            deviation=float(data["deviation"]),
+            confirmed=bool(data.get("confirmed", False)),
+            observation=data.get("observation"),
+            adjusted=bool(data.get("adjusted", True)),
+            positions=dict(data.get("positions") or {}),
+        )
+
+    def as_state(self) -> dict[str, Any]:
+        data: dict[str, Any] = {
+            "step": self.step,
+            "observation": self.observation,
+            "compass": self.compass,
+            "deviation": self.deviation,
+            "confirmed": self.confirmed,
+        }
+        if self.confirmed:
+            data.update(adjusted=self.adjusted, positions=dict(self.positions))
+        return data
 
 
 @dataclass(frozen=True)
 class AiryInstruction:
-    """What to do after observing on a step of the sequence."""
+    """What to do after observing on a step of the sequence (and, in the history, what was done)."""
 
     step: AiryStep
     observed_deg: float
     compass_deg: float
     advice: Advice
     target_compass_deg: float  # what the compass should read when the corrector is set
+    record: AiryRecord  # the step as kept in the state
 
     @property
     def remove_deg(self) -> float:
@@ -67,7 +110,10 @@ class AiryInstruction:
 
 class FullCompensationFlow(SurveyFlow):
     KIND = "full"
-    PAGES = ("start", "checklist", "airy", "shore", "swing", "fit", "correctors", "finish")
+    WAY = tuple(
+        Page(name)
+        for name in ("start", "checklist", "airy", "shore", "swing", "fit", "correctors", "finish")
+    )
 
     @classmethod
     def requirements(cls, log: CompassLog, compass_id: int) -> str:
@@ -80,49 +126,65 @@ class FullCompensationFlow(SurveyFlow):
         if "estimates" in self.state:
             return {k: float(v) for k, v in self.state["estimates"].items()}
         if self.card is not None:
-            return DeviationModel(self.card.coefficients).harmonics().as_dict()
+            coefficients = self.card.coefficients
+            harmonics = self.derived(
+                "card_harmonics", coefficients, lambda: DeviationModel(coefficients).harmonics()
+            )
+            return harmonics.as_dict()
         return dict.fromkeys(COEFFICIENT_NAMES, 0.0)
 
     def predicted(self, compass_deg: float) -> float:
         """The deviation expected on a compass heading from the running estimate."""
-        z = math.radians(compass_deg)
-        return sum(value * _BASIS[name](z) for name, value in self.estimates().items())
+        return harmonic_deviation(self.estimates(), compass_deg)
 
     # --- Airy's sequence --------------------------------------------------------------------------
 
     @property
-    def airy_done(self) -> list[dict[str, Any]]:
-        return list(self.state.get("airy", []))
+    def airy_done(self) -> list[AiryRecord]:
+        """The steps observed so far, the last one perhaps not yet confirmed."""
+        return [AiryRecord.from_state(r) for r in self.state.get("airy", [])]
+
+    def _keep_airy(self, records: list[AiryRecord]) -> None:
+        self.state["airy"] = [r.as_state() for r in records]
 
     def airy_step(self) -> AiryStep | None:
         """The step to do now (None when the sequence is complete or skipped)."""
         if self.state.get("airy_skipped"):
             return None
         done = self.airy_done
-        if done and not done[-1].get("confirmed"):
+        if done and not done[-1].confirmed:
             return AIRY_SEQUENCE[len(done) - 1]
         return AIRY_SEQUENCE[len(done)] if len(done) < len(AIRY_SEQUENCE) else None
 
     def pending_instruction(self) -> AiryInstruction | None:
         """The correction asked for on the current step, once its deviation was observed."""
         done = self.airy_done
-        if not done or done[-1].get("confirmed"):
+        if not done or done[-1].confirmed:
             return None
         return self._instruction(done[-1])
 
-    def _instruction(self, record: dict[str, Any]) -> AiryInstruction:
-        step = AIRY_SEQUENCE[record["step"]]
-        z = math.radians(record["compass"])
-        basis = _BASIS[step.coefficient](z)
-        change = -step.fraction * record["deviation"] / basis
-        target = (step.magnetic_deg - (1.0 - step.fraction) * record["deviation"]) % 360.0
+    def _instruction(self, record: AiryRecord) -> AiryInstruction:
+        step = AIRY_SEQUENCE[record.step]
+        correction = airy_correction(
+            step.coefficient, step.fraction, step.magnetic_deg, record.compass, record.deviation
+        )
         return AiryInstruction(
-            step, record["deviation"], record["compass"], advice(step.coefficient, change), target
+            step,
+            record.deviation,
+            record.compass,
+            advice(step.coefficient, correction.change_deg),
+            correction.target_compass_deg,
+            record,
         )
 
     def check_airy_entry(self) -> EntryCheck:
+        """The deviation being typed on the current step, read (kept until entry, step or estimate change)."""
         step = self.airy_step()
         entry = self.entry("airy")
+        key = (entry.key, step, tuple(sorted(self.estimates().items())))
+        return self.derived("check_airy_entry", key, lambda: self._check_airy_entry(step, entry))
+
+    def _check_airy_entry(self, step: AiryStep | None, entry: ObservationEntry) -> EntryCheck:
         predicted = self.predicted(step.magnetic_deg) if step else None
         check = read_entry(entry, predicted_deg=predicted)
         if (
@@ -131,8 +193,8 @@ class FullCompensationFlow(SurveyFlow):
             and check.compass_deg is not None
             and check.deviation_deg is not None
         ):
-            magnetic = (check.compass_deg + check.deviation_deg) % 360.0
-            miss = abs((magnetic - step.magnetic_deg + 180.0) % 360.0 - 180.0)
+            magnetic = wrap360(check.compass_deg + check.deviation_deg)
+            miss = abs(angle_difference(magnetic, step.magnetic_deg))
             where = f"these readings put the ship on magnetic {magnetic:05.1f}°, not {step.magnetic_deg:03.0f}°"
             if miss > _OFF_STEP_REFUSED_DEG:
                 # far off the step's heading the corrector would be set by the wrong amount
@@ -166,43 +228,32 @@ class FullCompensationFlow(SurveyFlow):
         )
         assert check.compass_deg is not None and check.deviation_deg is not None
         estimates = self.estimates()
-        z = math.radians(check.compass_deg)
-        estimates[step.coefficient] += (
-            check.deviation_deg - self.predicted(check.compass_deg)
-        ) / _BASIS[step.coefficient](z)
-        record = {
-            "step": index,
-            "observation": observation.id,
-            "compass": check.compass_deg,
-            "deviation": check.deviation_deg,
-            "confirmed": False,
-        }
+        estimates[step.coefficient] = estimate_after_observation(
+            estimates, step.coefficient, check.compass_deg, check.deviation_deg
+        )
+        record = AiryRecord(index, check.compass_deg, check.deviation_deg, False, observation.id)
         instruction = self._instruction(record)
         estimates[step.coefficient] += instruction.advice.change_deg
         self.state["estimates"] = estimates
-        self.state.setdefault("airy", []).append(record)
+        self._keep_airy([*self.airy_done, record])
         self.clear_entry("airy")
         return instruction
 
     def confirm_airy(self, positions: dict[str, Any], *, adjusted: bool = True) -> None:
         """The corrector was set as asked (or could not be); keep its position, go to the next step."""
         done = self.airy_done
-        if not done or done[-1].get("confirmed"):
+        if not done or done[-1].confirmed:
             raise InputError("airy", "observe the deviation on this step first")
-        record = dict(done[-1])
+        record = done[-1]
+        coefficient = AIRY_SEQUENCE[record.step].coefficient
         if not adjusted:
             # nothing moved: take the correction back out of the estimate
             estimates = self.estimates()
-            estimates[AIRY_SEQUENCE[record["step"]].coefficient] -= self._instruction(
-                record
-            ).advice.change_deg
+            estimates[coefficient] -= self._instruction(record).advice.change_deg
             self.state["estimates"] = estimates
-        record.update(confirmed=True, adjusted=adjusted, positions=positions)
-        done[-1] = record
-        self.state["airy"] = done
-        key = {"B": "b_magnets", "C": "c_magnets", "D": "spheres"}[
-            AIRY_SEQUENCE[record["step"]].coefficient
-        ]
+        done[-1] = replace(record, confirmed=True, adjusted=adjusted, positions=dict(positions))
+        self._keep_airy(done)
+        key = _CORRECTOR_KEY[coefficient]
         self.state.setdefault("correctors", {})[key] = positions.get(key, positions)
         self.save()
 
@@ -216,7 +267,12 @@ class FullCompensationFlow(SurveyFlow):
     # --- shore and residual swing ------------------------------------------------------------------
 
     def check_swing_entry(self) -> EntryCheck:
+        """The swing heading being typed, read (kept until the entry or the swing so far change)."""
         entry = self.entry("swing")
+        key = (entry.key, tuple(self.swing_observations()), tuple(sorted(self.estimates().items())))
+        return self.derived("check_swing_entry", key, lambda: self._check_swing_entry(entry))
+
+    def _check_swing_entry(self, entry: ObservationEntry) -> EntryCheck:
         predicted = None
         if entry.text("compass"):
             heading = read_entry(entry, need_deviation=False)
@@ -225,10 +281,11 @@ class FullCompensationFlow(SurveyFlow):
         return read_entry(entry, predicted_deg=predicted)
 
     def _swing_prediction(self, compass_deg: float) -> float:
-        observations = self.swing_observations()
+        observations = tuple(self.swing_observations())
         if len({round(o.compass_deg, 3) for o in observations}) >= 6:
             try:
-                return float(fit_swing(observations).model.deviation_by_compass(compass_deg)[0])
+                fit = self.derived("swing_so_far", observations, lambda: fit_swing(observations))
+                return float(fit.model.deviation_by_compass(compass_deg)[0])
             except CompassError:
                 pass
         return self.predicted(compass_deg)
@@ -300,14 +357,22 @@ class FullCompensationFlow(SurveyFlow):
 
     # --- the fit and the card -----------------------------------------------------------------------
 
+    @property
+    def residual_tolerance_deg(self) -> float:
+        """The residual deviation allowed on the card (a setting), for the fit and its plot."""
+        return self.log.setting(RESIDUAL_TOLERANCE_DEG)
+
     def fit(self) -> SwingFit:
-        observations = self.swing_observations()
+        """The exact fit of the residual swing, computed once for each swing, shore and tolerance."""
+        observations = tuple(self.swing_observations())
         shore = self.shore_readings()
         with_force = shore is not None and any(o.force is not None for o in observations)
-        return fit_swing(
-            observations,
-            shore.mean if with_force and shore else None,
-            tolerance_deg=self.log.setting(RESIDUAL_TOLERANCE_DEG),
+        shore_mean = shore.mean if with_force and shore else None
+        tolerance = self.residual_tolerance_deg
+        return self.derived(
+            "fit",
+            (observations, shore_mean, tolerance),
+            lambda: fit_swing(list(observations), shore_mean, tolerance_deg=tolerance),
         )
 
     def _prefill_correctors(self) -> None:
@@ -327,7 +392,7 @@ class FullCompensationFlow(SurveyFlow):
 
     def new_card(self) -> Card:
         fit = self.fit()
-        steps = [r for r in self.airy_done if r.get("confirmed")]
+        steps = [r for r in self.airy_done if r.confirmed]
         note = (
             f"Residual swing on {self.headings_done()} headings, σ {fit.sigma_deg:.2f}°"
             if fit.sigma_deg is not None
@@ -338,7 +403,7 @@ class FullCompensationFlow(SurveyFlow):
         if fit.suspects:
             note += f"; {len(fit.suspects)} suspect reading(s)"
         largest, _ = fit.model.max_deviation()
-        if abs(largest) > self.log.setting(RESIDUAL_TOLERANCE_DEG):
+        if abs(largest) > self.residual_tolerance_deg:
             note += f"; residual deviation up to {largest:+.1f}°, beyond the tolerance"
         lam = fit.lam
         if lam is None and self.card is not None and self.card.lam is not None:
@@ -362,15 +427,13 @@ class FullCompensationFlow(SurveyFlow):
             survey_id=self.survey.id,
         )
 
-    def residual_table(self) -> list[tuple[float, float, float, float, bool]]:
-        """(compass, observed, fitted, residual, suspect) for the results page."""
-        return [
-            (r.compass_deg, r.observed_deg, r.fitted_deg, r.residual_deg, r.suspect)
-            for r in self.fit().residuals
-        ]
+    def residual_table(self) -> list[Residual]:
+        """Each observation against the fitted curve, for the results page."""
+        return list(self.fit().residuals)
 
     def magnet_set(self, key: str) -> MagnetSet:
         return self.correctors().b_magnets if key == "b_magnets" else self.correctors().c_magnets
 
-    def airy_history(self) -> list[tuple[AiryInstruction, dict[str, Any]]]:
-        return [(self._instruction(r), r) for r in self.airy_done]
+    def airy_history(self) -> list[AiryInstruction]:
+        """Each step so far with what it asked (``instruction.record``: what was done)."""
+        return [self._instruction(r) for r in self.airy_done]

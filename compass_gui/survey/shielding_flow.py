@@ -14,14 +14,15 @@ from dataclasses import replace
 
 import numpy as np
 
+from compass_gui.core.deflector import expected_deviation_and_ratio, expected_ratio_curve
 from compass_gui.core.errors import CompassError, InputError
-from compass_gui.core.model import DeviationModel, largest_difference
+from compass_gui.core.model import largest_difference
 from compass_gui.core.records import Card
 from compass_gui.core.shielding import LambdaFit, fit_lambda
 from compass_gui.core.swing import Observation
 from compass_gui.store.log import CompassLog
-from compass_gui.survey.entries import EntryCheck, read_entry
-from compass_gui.survey.flow import SurveyFlow, usable_card
+from compass_gui.survey.entries import EntryCheck, ObservationEntry, Readings, read_entry
+from compass_gui.survey.flow import Page, SurveyFlow, usable_card
 
 __all__ = ["JOINT_FIT_HEADINGS", "SHIP_HEADINGS_NEEDED", "LambdaFlow"]
 
@@ -33,7 +34,7 @@ _CARD_MISS_DEG = 0.5
 
 class LambdaFlow(SurveyFlow):
     KIND = "lambda"
-    PAGES = ("start", "shore", "ship", "result", "finish")
+    WAY = tuple(Page(name) for name in ("start", "shore", "ship", "result", "finish"))
 
     @classmethod
     def requirements(cls, log: CompassLog, compass_id: int) -> str:
@@ -49,15 +50,23 @@ class LambdaFlow(SurveyFlow):
     def predicted(self, compass_deg: float) -> tuple[float, float | None]:
         """The card's deviation there, and the reading it predicts aboard (if the shore is known)."""
         assert self.card is not None
-        deviation, h = DeviationModel(self.card.coefficients).deviation_by_compass(compass_deg)
+        deviation, ratio = expected_deviation_and_ratio(
+            self.card.coefficients, self.card.lam or 0.0, compass_deg
+        )
         shore = self.shore_readings()
         reading = None
         if shore is not None and self.card.lam is not None:
-            reading = float(self.card.lam * h * shore.mean)
-        return float(deviation), reading
+            reading = ratio * shore.mean
+        return deviation, reading
 
     def check_ship_entry(self) -> EntryCheck:
+        """The ship's reading being typed, read (kept until the entry or the shore readings change)."""
         entry = self.entry("ship")
+        shore = self.shore_readings()
+        key = (entry.key, shore.values if shore else None)
+        return self.derived("check_ship_entry", key, lambda: self._check_ship_entry(entry))
+
+    def _check_ship_entry(self, entry: ObservationEntry) -> EntryCheck:
         heading = read_entry(entry, need_deviation=False) if entry.text("compass") else None
         predicted_deviation = predicted_reading = None
         if heading is not None and heading.ok and heading.compass_deg is not None:
@@ -137,7 +146,12 @@ class LambdaFlow(SurveyFlow):
         shore = self.shore_readings()
         if shore is None:
             raise InputError("shore", "no shore reading")
-        observations = self.ship_observations()
+        observations = tuple(self.ship_observations())
+        key = (observations, shore, self.card.coefficients)
+        return self.derived("result", key, lambda: self._fit(list(observations), shore))
+
+    def _fit(self, observations: list[Observation], shore: Readings) -> LambdaFit:
+        assert self.card is not None
         observed = [o for o in observations if o.deviation_deg is not None]
         if len({round(o.compass_deg, 3) for o in observed}) < JOINT_FIT_HEADINGS:
             return fit_lambda(observations, list(shore.values), self.card.coefficients)
@@ -195,3 +209,7 @@ class LambdaFlow(SurveyFlow):
         if shore is None:
             return np.array([])
         return np.array([o.force for o in self.ship_observations()]) / shore.mean
+
+    def ratio_curve(self, fit: LambdaFit, headings_deg: np.ndarray) -> np.ndarray:
+        """The deflector ratio the fit expects on the headings, to draw beside :meth:`ratios`."""
+        return expected_ratio_curve(fit.coefficients, fit.lam, headings_deg)

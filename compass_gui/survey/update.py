@@ -15,35 +15,55 @@ heading".
 from __future__ import annotations
 
 import datetime as dt
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 from compass_gui.core.accuracy import InstrumentErrors
 from compass_gui.core.coefficients import ExactCoefficients
+from compass_gui.core.correctors import Advice, advice
+from compass_gui.core.deflector import expected_deviation_and_ratio
 from compass_gui.core.errors import CompassError, InputError
 from compass_gui.core.model import DeviationModel
 from compass_gui.core.records import Card, UpdateRecord
+from compass_gui.core.settings import PROVISIONAL_VALIDITY_DAYS, UPDATE_TOLERANCE_DEG
 from compass_gui.core.single import UpdateResult, single_heading_update
 from compass_gui.store.log import CompassLog
-from compass_gui.store.settings import PROVISIONAL_VALIDITY_DAYS, UPDATE_TOLERANCE_DEG
-from compass_gui.survey.correctors import Advice, advice
 from compass_gui.survey.entries import (
     SOURCE_FIELDS,
     EntryCheck,
+    ObservationEntry,
     Readings,
     parse_readings,
     read_entry,
 )
-from compass_gui.survey.flow import SurveyFlow, usable_card
+from compass_gui.survey.flow import Page, SurveyFlow, usable_card
 
-__all__ = ["ERROR_FIELDS", "UpdateFlow"]
+__all__ = ["ERROR_FIELDS", "UpdateFlow", "UpdateObservation"]
 
 # instrument errors as typed: m_δ in degrees, the others in per cent
 ERROR_FIELDS = {"m_deviation": "0.5", "m_force": "1", "m_shore": "1", "m_lambda": "1"}
 
 
+@dataclass(frozen=True)
+class UpdateObservation:
+    """The update's observation as recorded: the inputs of the single-heading update."""
+
+    compass_deg: float
+    deviation_deg: float
+    force: float  # the deflector aboard (mean of its readings)
+    shore: float  # the deflector ashore (mean)
+
+
 class UpdateFlow(SurveyFlow):
     KIND = "update"
-    PAGES = ("start", "shore", "observation", "result", "adjust", "check", "finish")
+    WAY = (
+        Page("start"),
+        Page("shore"),
+        Page("observation"),
+        Page("result"),
+        Page("adjust", when=lambda flow: flow.needs_adjusting()),
+        Page("check"),
+        Page("finish"),
+    )
 
     @classmethod
     def requirements(cls, log: CompassLog, compass_id: int) -> str:
@@ -106,25 +126,38 @@ class UpdateFlow(SurveyFlow):
         )
 
     def check_observation(self) -> EntryCheck:
+        """The update's observation being typed, read (kept until the entry or the card changes)."""
         entry = self.entry("update")
+        card = self.card.coefficients if self.card is not None else None
+        return self.derived(
+            "check_observation", (entry.key, card), lambda: self._check_observation(entry)
+        )
+
+    def _check_observation(self, entry: ObservationEntry) -> EntryCheck:
         predicted = None
         if self.card is not None and entry.text("compass"):
             heading = read_entry(entry, need_deviation=False)
             if heading.compass_deg is not None:
-                predicted = float(
-                    DeviationModel(self.card.coefficients).deviation_by_compass(
-                        heading.compass_deg
-                    )[0]
-                )
+                predicted = self.card_deviation(heading.compass_deg)
         return read_entry(entry, need_readings=True, predicted_deg=predicted)
 
+    def card_deviation(self, compass_deg: float) -> float:
+        """The deviation the card in force gives on a compass heading."""
+        assert self.card is not None
+        return float(DeviationModel(self.card.coefficients).deviation_by_compass(compass_deg)[0])
+
     def check_check(self) -> EntryCheck:
+        """The check observation being typed, read against the resulting card."""
         entry = self.entry("check")
         predicted = None
         heading = read_entry(entry, need_deviation=False) if entry.text("compass") else None
         if heading is not None and heading.compass_deg is not None:
             predicted = self.expected_deviation(heading.compass_deg)
-        return read_entry(entry, predicted_deg=predicted)
+        return self.derived(
+            "check_check",
+            (entry.key, predicted),
+            lambda: read_entry(entry, predicted_deg=predicted),
+        )
 
     def instrument_errors(self) -> InstrumentErrors:
         values = {}
@@ -161,27 +194,12 @@ class UpdateFlow(SurveyFlow):
         elif page == "check" and self.check_typed():
             self._record_entry_once("check", self.check_check())
 
-    def _needs_adjusting(self) -> bool:
-        """Whether the adjust page is part of the way (True while the result is not known)."""
+    def needs_adjusting(self) -> bool:
+        """Whether the adjust page is on the way (True while the result is not known)."""
         try:
             return not self.result().within_tolerance
         except CompassError:
             return True
-
-    def back(self) -> str:
-        index = self.PAGES.index(self.page)
-        previous = self.PAGES[max(index - 1, 0)]
-        if previous == "adjust" and not self._needs_adjusting():
-            previous = "result"
-        self.go_to(previous)
-        return previous
-
-    def next_page(self, page: str) -> str:
-        index = self.PAGES.index(page)
-        following = self.PAGES[min(index + 1, len(self.PAGES) - 1)]
-        if following == "adjust" and not self._needs_adjusting():
-            following = "check"
-        return following
 
     def _record_once(self, phase: str, key: str, readings: Readings) -> None:
         recorded = self.state.get(key)
@@ -211,7 +229,8 @@ class UpdateFlow(SurveyFlow):
     def tolerance_deg(self) -> float:
         return self.log.setting(UPDATE_TOLERANCE_DEG)
 
-    def _update_observation(self) -> tuple[float, float, float, float]:
+    def update_observation(self) -> UpdateObservation:
+        """The recorded observation the update is computed from (InputError while there is none)."""
         recorded = self.observations("update")
         if not recorded:
             raise InputError("update", "no observation has been entered yet")
@@ -224,20 +243,34 @@ class UpdateFlow(SurveyFlow):
             or observation.deviation_deg is None
         ):
             raise InputError("update", "the observation is incomplete")
-        return observation.compass_deg, observation.deviation_deg, observation.force, shore.mean
+        return UpdateObservation(
+            observation.compass_deg, observation.deviation_deg, observation.force, shore.mean
+        )
 
     def result(self) -> UpdateResult:
+        """B and C found, computed once for each set of inputs.
+
+        The key is every input: the card, λ, the observation recorded, the
+        instrument errors as typed, the tolerance in the settings.
+        """
         assert self.card is not None
-        compass, deviation, force, shore = self._update_observation()
+        observation = self.update_observation()
+        errors = tuple(self.field(name, default) for name, default in ERROR_FIELDS.items())
+        tolerance = self.tolerance_deg
+        key = (self.card.coefficients, self.lam, observation, errors, tolerance)
+        return self.derived("result", key, lambda: self._compute(observation, tolerance))
+
+    def _compute(self, observation: UpdateObservation, tolerance: float) -> UpdateResult:
+        assert self.card is not None
         return single_heading_update(
             self.card.coefficients,
             self.lam,
-            compass,
-            deviation,
-            force,
-            shore,
+            observation.compass_deg,
+            observation.deviation_deg,
+            observation.force,
+            observation.shore,
             errors=self.instrument_errors(),
-            tolerance_deg=self.tolerance_deg,
+            tolerance_deg=tolerance,
         )
 
     def advice(self) -> tuple[Advice, Advice]:
@@ -263,10 +296,12 @@ class UpdateFlow(SurveyFlow):
 
     def expected_after_adjustment(self) -> tuple[float, float]:
         """On the update's heading once B and C are restored: the deviation and the deflector reading."""
-        compass, _, _, shore = self._update_observation()
+        observation = self.update_observation()
         assert self.card is not None
-        deviation, h = DeviationModel(self.card.coefficients).deviation_by_compass(compass)
-        return float(deviation), float(self.lam * h * shore)
+        deviation, ratio = expected_deviation_and_ratio(
+            self.card.coefficients, self.lam, observation.compass_deg
+        )
+        return deviation, ratio * observation.shore
 
     def check_confirms(self) -> bool | None:
         """True if the check observation agrees with the resulting card (None if there is none)."""
@@ -281,14 +316,14 @@ class UpdateFlow(SurveyFlow):
     def update_record(self) -> UpdateRecord:
         """What the update found and did, as the new card records it."""
         result = self.result()
-        compass, deviation, force, shore = self._update_observation()
+        observed = self.update_observation()
         checks = self.observations("check")
         check = checks[-1] if checks else None
         return UpdateRecord(
-            compass,
-            deviation,
-            force,
-            shore,
+            observed.compass_deg,
+            observed.deviation_deg,
+            observed.force,
+            observed.shore,
             result.B_deg,
             result.C_deg,
             result.delta_B_deg,

@@ -13,45 +13,60 @@ import os
 import tempfile
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from compass_gui.core.angles import format_deviation, format_heading
-from compass_gui.core.card_check import DamagedCardError, check_card
-from compass_gui.core.documents import (
-    SURVEY_FORMAT,
-    CardDocument,
-    Field,
-    SurveyDocument,
-    card_from_document,
-    loads,
-    old_table_departure,
-    survey_from_document,
-)
+from compass_gui.core.card_check import check_card
 from compass_gui.core.errors import CompassError, InputError
 from compass_gui.core.history import CardHistory, card_history
-from compass_gui.core.model import DeviationModel
-from compass_gui.core.records import Card, Compass, Survey, Vessel, check_imo
-from compass_gui.core.swing import Observation
-from compass_gui.store import StoreError
-from compass_gui.store.backups import BackupInfo
-from compass_gui.store.log import CompassLog, RecordCount
-from compass_gui.store.recovery import RecoveryReport
-from compass_gui.store.settings import (
+from compass_gui.core.inputs import old_table_departure
+from compass_gui.core.json_fields import Field, loads
+from compass_gui.core.record_json import (
+    SURVEY_FORMAT,
+    card_from_document,
+    card_to_document,
+    survey_from_document,
+    survey_to_document,
+)
+from compass_gui.core.records import (
+    Card,
+    Compass,
+    IssuedCard,
+    Survey,
+    SurveyRecord,
+    Vessel,
+    check_imo,
+)
+from compass_gui.core.settings import (
+    ALL_SETTINGS,
     ANGLE_FORMAT,
     CARD_AGE_LIMIT_DAYS,
     DRIFT_TOLERANCE_DEG,
     RESIDUAL_TOLERANCE_DEG,
     TABLE_STEP,
+    Setting,
 )
+from compass_gui.store import HasRecordsError, RecordNotFoundError, StoreError
+from compass_gui.store.backups import BackupInfo
+from compass_gui.store.log import CompassLog, RecordCount
+from compass_gui.store.recovery import RecoveryReport
+from compass_gui.survey.flow import FlowError, SurveyFlow
+from compass_gui.survey.full import FullCompensationFlow
+from compass_gui.survey.shielding_flow import LambdaFlow
 from compass_gui.survey.state_check import checked_state
+from compass_gui.survey.update import UpdateFlow
 
 __all__ = [
     "BackupInfo",
-    "CardContext",
     "CompassNode",
     "DisplayOptions",
+    "FLOWS",
+    "FlowError",
+    "HasRecordsError",
     "ImportDocument",
     "ImportResult",
+    "RecordCount",
+    "RecordNotFoundError",
     "RecoveryReport",
     "StoreError",  # what the window catches of the log's failures, without importing the store
     "VesselNode",
@@ -78,23 +93,6 @@ class VesselNode:
 
 
 @dataclass(frozen=True)
-class CardContext:
-    """A card with everything a view needs to show it."""
-
-    vessel: Vessel
-    compass: Compass
-    card: Card
-    observations: tuple[Observation, ...]
-    number: int  # 1 for the compass's first card
-    previous: Card | None
-    is_current: bool
-
-    @property
-    def model(self) -> DeviationModel:
-        return DeviationModel(self.card.coefficients)
-
-
-@dataclass(frozen=True)
 class ImportResult:
     kind: str  # "card" or "survey"
     vessel: Vessel
@@ -109,16 +107,16 @@ class ImportDocument:
     """A card or survey file read and checked, not yet in the log."""
 
     name: str  # the file's name, for messages
-    document: CardDocument | SurveyDocument
+    document: IssuedCard | SurveyRecord
     size: int
 
 
 LARGE_IMPORT_BYTES = 200_000  # read off the GUI thread, with progress, above this
 
 
-def _with_table_note(document: CardDocument) -> Card:
+def _with_table_note(document: IssuedCard) -> Card:
     """An old card converted from its table says how far the table departs from the exact curve."""
-    departure = old_table_departure(document.table, DeviationModel(document.card.coefficients))
+    departure = old_table_departure(document.table, document.model)
     note = (
         f"Converted from an old card's table of {len(document.table)} headings: the exact curve "
         f"departs from it by at most {abs(departure.largest_deg):.2f}° "
@@ -148,7 +146,7 @@ def read_import(path: Path | str) -> ImportDocument:
             raise InputError("", "expected a card or a survey (a JSON object)")
         doc = Field(data)
         if data.get("format") == SURVEY_FORMAT:
-            document: CardDocument | SurveyDocument = survey_from_document(doc)
+            document: IssuedCard | SurveyRecord = survey_from_document(doc)
         else:
             document = card_from_document(doc)
             check_card(document.card)
@@ -157,6 +155,12 @@ def read_import(path: Path | str) -> ImportDocument:
     except CompassError as error:
         raise InputError(path.name, str(error)) from None
     return ImportDocument(path.name, document, size)
+
+
+FLOWS: dict[str, type[SurveyFlow]] = {
+    flow.KIND: flow for flow in (FullCompensationFlow, LambdaFlow, UpdateFlow)
+}
+T = TypeVar("T", int, float, str)
 
 
 def open_workspace(folder: Path | str, today: dt.date | None = None) -> Workspace:
@@ -259,33 +263,16 @@ class Workspace:
             for vessel in self.log.vessels()
         ]
 
-    def card_context(self, card_id: int) -> CardContext:
-        card = self.log.card(card_id)
-        compass = self.log.compass(card.compass_id)  # type: ignore[arg-type]
-        vessel = self.log.vessel(compass.vessel_id)  # type: ignore[arg-type]
-        cards = self.log.cards(compass.id)  # type: ignore[arg-type]
-        index = next(i for i, c in enumerate(cards) if c.id == card.id)
-        # refused here, before any view shows it or a printer prints it
-        what = f"card {index + 1} of {card.issued.isoformat()} ({compass.label})"
-        check_card(card, what)
-        try:
-            observations = tuple(self.log.card_observations(card))
-        except CompassError as error:  # e.g. a reading stored as NaN
-            raise DamagedCardError(
-                f"{what} is damaged in the compass log: the swing it was made from cannot be read ({error})"
-            ) from None
-        current = self.log.current_card(compass.id)  # type: ignore[arg-type]
-        return CardContext(
-            vessel,
-            compass,
-            card,
-            observations,
-            index + 1,
-            cards[index - 1] if index > 0 else None,
-            current is not None and current.id == card.id,
-        )
+    def card_context(self, card_id: int) -> IssuedCard:
+        """The card with everything a view, the printer or a file needs; DamagedCardError if it fails its check."""
+        issued = self.log.issued_card(card_id)
+        # refused here, before any view shows it, a printer prints it or a file gets it
+        # (a swing that cannot be read, e.g. a reading stored as NaN, came back as damage)
+        what = f"card {issued.number} of {issued.card.issued.isoformat()} ({issued.compass.label})"
+        check_card(issued.card, what)
+        return issued
 
-    def current_card_context(self, compass_id: int) -> CardContext | None:
+    def current_card_context(self, compass_id: int) -> IssuedCard | None:
         card = self.log.current_card(compass_id)
         return self.card_context(card.id) if card and card.id is not None else None
 
@@ -299,6 +286,53 @@ class Workspace:
             age_limit_days=self.log.setting(CARD_AGE_LIMIT_DAYS),
             drift_tolerance_deg=self.log.setting(DRIFT_TOLERANCE_DEG),
         )
+
+    # --- what the window reads and sets ---------------------------------------------------
+
+    @property
+    def folder(self) -> Path:
+        """Where the compass log is."""
+        return self.log.folder
+
+    def setting(self, setting: Setting[T]) -> T:
+        return self.log.setting(setting)
+
+    def set_setting(self, setting: Setting[T], value: T) -> None:
+        """Keep a setting (ValueError if it does not fit it, StoreError if it cannot be written)."""
+        self.log.set_setting(setting, value)
+
+    def settings(self) -> dict[str, Any]:
+        """Every declared setting's value, by key."""
+        return {setting.key: self.log.setting(setting) for setting in ALL_SETTINGS}
+
+    def vessel(self, vessel_id: int) -> Vessel:
+        return self.log.vessel(vessel_id)
+
+    def compass(self, compass_id: int) -> Compass:
+        return self.log.compass(compass_id)
+
+    def compasses(self, vessel_id: int) -> list[Compass]:
+        return self.log.compasses(vessel_id)
+
+    # --- the procedures -----------------------------------------------------------------------
+
+    def unfinished_survey(self, kind: str, compass_id: int) -> tuple[Survey, int] | None:
+        """The survey of this kind left open on the compass, with its number of observations."""
+        survey = FLOWS[kind].resumable(self.log, compass_id)
+        if survey is None or survey.id is None:
+            return None
+        return survey, len(self.log.observations(survey.id))
+
+    def start_flow(self, kind: str, compass_id: int) -> SurveyFlow:
+        """A new survey of this kind (FlowError, with the reason, if it cannot start)."""
+        return FLOWS[kind].start(self.log, compass_id)
+
+    def resume_flow(self, kind: str, survey_id: int) -> SurveyFlow:
+        return FLOWS[kind].resume(self.log, survey_id)
+
+    def abandon_survey(self, kind: str, survey: Survey) -> None:
+        """End an unfinished survey; what was observed stays in the log."""
+        FLOWS[kind](self.log, survey).abandon()
 
     # --- vessels and compasses -----------------------------------------------------------
 
@@ -355,10 +389,10 @@ class Workspace:
         document, name = read.document, read.name
         known = self.log.already_imported(document)
         if known is not None:
-            what = "card" if isinstance(document, CardDocument) else "survey"
+            what = "card" if isinstance(document, IssuedCard) else "survey"
             raise InputError(name, f"this {what} is already in the compass log; nothing was added")
         try:
-            if isinstance(document, CardDocument):
+            if isinstance(document, IssuedCard):
                 card = self.log.import_card(document)
                 compass = self.log.compass(card.compass_id)  # type: ignore[arg-type]
                 return ImportResult("card", self.log.vessel(compass.vessel_id), compass, card=card)  # type: ignore[arg-type]
@@ -378,16 +412,20 @@ class Workspace:
         except CompassError as error:
             raise InputError(name, str(error)) from None
 
-    def card_document(self, card_id: int) -> dict[str, Any]:
-        """The card as a document to print or export, checked first (DamagedCardError)."""
-        self.card_context(card_id)
-        return self.log.export_card(card_id)
+    def card_document(self, card_id: int) -> IssuedCard:
+        """The card to print or export: read from the log now and checked first (DamagedCardError)."""
+        return self.card_context(card_id)
+
+    def survey_record(self, survey_id: int) -> SurveyRecord:
+        """The survey with its observations, for the report or a file."""
+        return self.log.survey_record(survey_id)
 
     def export_card(self, card_id: int, path: Path | str) -> None:
-        write_json_atomically(Path(path), self.card_document(card_id))
+        """Write the card to a file (checked first: a damaged card is never written)."""
+        write_json_atomically(Path(path), card_to_document(self.card_document(card_id)))
 
     def export_survey(self, survey_id: int, path: Path | str) -> None:
-        write_json_atomically(Path(path), self.log.export_survey(survey_id))
+        write_json_atomically(Path(path), survey_to_document(self.survey_record(survey_id)))
 
     def suggested_card_filename(self, card_id: int) -> str:
         context = self.card_context(card_id)

@@ -30,7 +30,7 @@ from compass_gui.core.accuracy import (
 )
 from compass_gui.core.angles import format_heading
 from compass_gui.core.coefficients import ExactCoefficients
-from compass_gui.survey.workspace import CardContext
+from compass_gui.core.records import IssuedCard
 from compass_gui.ui.palettes import Colours, PaletteManager
 from compass_gui.ui.plots import colour_legend, style_axes
 from compass_gui.ui.tasks import TaskRunner
@@ -136,7 +136,7 @@ class AccuracyView(QWidget):
             self.m_lambda.value() / 100.0,
         )
 
-    def set_context(self, context: CardContext | None) -> None:
+    def set_context(self, context: IssuedCard | None) -> None:
         self._coefficients = context.card.coefficients if context is not None else None
         self._recompute()
 

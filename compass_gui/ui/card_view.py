@@ -26,8 +26,8 @@ from PySide6.QtWidgets import (
 
 from compass_gui.core.coefficients import COEFFICIENT_NAMES, ShieldingConstants
 from compass_gui.core.model import DeviationTable, table_headings
-from compass_gui.core.records import MagnetSet
-from compass_gui.survey.workspace import CardContext, DisplayOptions
+from compass_gui.core.records import IssuedCard, MagnetSet
+from compass_gui.survey.workspace import DisplayOptions
 from compass_gui.ui.palettes import Colours, PaletteManager
 from compass_gui.ui.plots import DeviationPlot
 
@@ -72,14 +72,14 @@ class DeviationTableWidget(QTableWidget):
 
 
 class CardView(QWidget):
-    """Shows a :class:`CardContext`; emits :attr:`step_changed` when the user picks a table step."""
+    """Shows a :class:`IssuedCard`; emits :attr:`step_changed` when the user picks a table step."""
 
     step_changed = Signal(int)
 
     def __init__(self, palettes: PaletteManager, parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self._palettes = palettes
-        self._context: CardContext | None = None
+        self._context: IssuedCard | None = None
         self._options = DisplayOptions()
 
         self.title = QLabel()
@@ -214,7 +214,7 @@ class CardView(QWidget):
     # --- showing a card ------------------------------------------------------------------
 
     def show_context(
-        self, context: CardContext | None, options: DisplayOptions, *, heading: str = ""
+        self, context: IssuedCard | None, options: DisplayOptions, *, heading: str = ""
     ) -> None:
         self._context = context
         self._options = options
@@ -257,7 +257,7 @@ class CardView(QWidget):
         self.by_compass.show_table(model.table_by_compass(headings), options)
         self.by_magnetic.show_table(model.table_by_magnetic(headings), options)
 
-    def _compass_label(self, context: CardContext) -> str:
+    def _compass_label(self, context: IssuedCard) -> str:
         position = {
             "standard": self.tr("Standard compass"),
             "steering": self.tr("Steering compass"),
@@ -265,7 +265,7 @@ class CardView(QWidget):
         }[context.compass.position]
         return f"{position}, S/N {context.compass.serial}" if context.compass.serial else position
 
-    def _how_made(self, context: CardContext) -> str:
+    def _how_made(self, context: IssuedCard) -> str:
         card = context.card
         kind = {
             "full": self.tr("Full compensation"),
@@ -277,7 +277,7 @@ class CardView(QWidget):
         if card.kind == "update" and context.previous is not None:
             parts.append(
                 self.tr("of card {number} of {date}").format(
-                    number=context.number - 1, date=context.previous.issued.isoformat()
+                    number=context.previous[0], date=context.previous[1]
                 )
             )
         parts.append(self.tr("issued {date}").format(date=card.issued.isoformat()))
@@ -289,7 +289,7 @@ class CardView(QWidget):
             parts.append(self.tr("(demonstration data)"))
         return " · ".join(parts)
 
-    def _show_validity(self, context: CardContext, options: DisplayOptions) -> None:
+    def _show_validity(self, context: IssuedCard, options: DisplayOptions) -> None:
         card = context.card
         texts = []
         warn = False
@@ -343,7 +343,7 @@ class CardView(QWidget):
         self.validity.setProperty("warn", warn)
         self._restyle(self._palettes.colours)
 
-    def _show_correctors(self, context: CardContext) -> None:
+    def _show_correctors(self, context: IssuedCard) -> None:
         correctors = context.card.correctors
 
         def magnets(magnet_set: MagnetSet) -> str:
@@ -361,7 +361,7 @@ class CardView(QWidget):
         for key, text in values.items():
             self.corrector_labels[key].setText(text)
 
-    def _show_update(self, context: CardContext, options: DisplayOptions) -> None:
+    def _show_update(self, context: IssuedCard, options: DisplayOptions) -> None:
         update = context.card.update
         self.update_box.setVisible(update is not None)
         if update is None:

@@ -8,7 +8,8 @@ from PySide6.QtWidgets import QFormLayout, QLabel, QLineEdit, QVBoxLayout, QWidg
 from compass_gui.core.angles import parse_heading, parse_signed_angle
 from compass_gui.core.converter import convert
 from compass_gui.core.errors import CompassError
-from compass_gui.survey.workspace import CardContext, DisplayOptions
+from compass_gui.core.records import IssuedCard
+from compass_gui.survey.workspace import DisplayOptions
 
 __all__ = ["ConverterWidget"]
 
@@ -16,7 +17,7 @@ __all__ = ["ConverterWidget"]
 class ConverterWidget(QWidget):
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(parent)
-        self._context: CardContext | None = None
+        self._context: IssuedCard | None = None
         self._options = DisplayOptions()
         self.variation = QLineEdit("0")
         self.variation.setPlaceholderText("3.5E, 2°30'W")
@@ -55,7 +56,7 @@ class ConverterWidget(QWidget):
         self.variation.textEdited.connect(lambda: self._recompute(self._last))
         self.set_context(None, self._options)
 
-    def set_context(self, context: CardContext | None, options: DisplayOptions) -> None:
+    def set_context(self, context: IssuedCard | None, options: DisplayOptions) -> None:
         self._context = context
         self._options = options
         enabled = context is not None

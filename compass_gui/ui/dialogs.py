@@ -21,8 +21,8 @@ from PySide6.QtWidgets import (
 
 from compass_gui.core.errors import InputError
 from compass_gui.core.records import COMPASS_POSITIONS, check_imo
-from compass_gui.store.log import RecordCount
-from compass_gui.store.settings import ALL_SETTINGS, Setting
+from compass_gui.core.settings import ALL_SETTINGS, Setting
+from compass_gui.survey.workspace import RecordCount
 from compass_gui.ui.text import message_box
 
 __all__ = ["CompassDialog", "SettingsDialog", "VesselDialog", "confirm_delete"]

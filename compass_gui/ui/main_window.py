@@ -30,13 +30,14 @@ from PySide6.QtWidgets import (
 from compass_gui import __version__
 from compass_gui.core.card_check import DamagedCardError
 from compass_gui.core.errors import CompassError
-from compass_gui.core.records import Card
-from compass_gui.store import HasRecordsError, RecordNotFoundError, StoreError
-from compass_gui.store.settings import ALL_SETTINGS, PALETTE, PAPER, TABLE_STEP
+from compass_gui.core.records import Card, IssuedCard
+from compass_gui.core.settings import ALL_SETTINGS, PALETTE, PAPER, TABLE_STEP
 from compass_gui.survey.workspace import (
     LARGE_IMPORT_BYTES,
-    CardContext,
+    HasRecordsError,
     ImportDocument,
+    RecordNotFoundError,
+    StoreError,
     Workspace,
     read_import,
 )
@@ -73,7 +74,7 @@ class MainWindow(QMainWindow):
         self.workspace = workspace
         self.palettes = palettes
         self.tasks = TaskRunner(self)
-        self.context: CardContext | None = None
+        self.context: IssuedCard | None = None
         self.selected: NavigatorItem | None = None
         self.wizard: FlowWizard | None = None
         self._compass_id: int | None = None
@@ -115,10 +116,10 @@ class MainWindow(QMainWindow):
         self.statusBar().addPermanentWidget(self.busy_label)
         self.statusBar().addPermanentWidget(self.busy)
         self.statusBar().addWidget(
-            QLabel(self.tr("Compass log: {folder}").format(folder=workspace.log.folder))
+            QLabel(self.tr("Compass log: {folder}").format(folder=workspace.folder))
         )
         self.tasks.busy_changed.connect(self._busy_changed)
-        self.printing = Printing(self.tasks, lambda: workspace.log.setting(PAPER), self)
+        self.printing = Printing(self.tasks, lambda: workspace.setting(PAPER), self)
         self.printing.done.connect(lambda message: self.statusBar().showMessage(message, 10000))
         self.printing.failed.connect(
             lambda message: plain_message(
@@ -129,7 +130,7 @@ class MainWindow(QMainWindow):
         self.accuracy_view.pdf_requested.connect(self.save_errors_pdf)
         self.tasks.progress.connect(lambda fraction: self.busy.setValue(int(100 * fraction)))
 
-        palettes.apply(workspace.log.setting(PALETTE))
+        palettes.apply(workspace.setting(PALETTE))
         self._palette_actions[palettes.colours.name].setChecked(True)
         self.refresh()
 
@@ -285,7 +286,7 @@ class MainWindow(QMainWindow):
         options = workspace.options()
         compass_id = item.compass_id if item else None
         if item is not None and item.kind == "vessel":
-            compasses = workspace.log.compasses(item.vessel_id)
+            compasses = workspace.compasses(item.vessel_id)
             compass_id = compasses[0].id if compasses else None
         context = None
         damaged = ""
@@ -299,11 +300,11 @@ class MainWindow(QMainWindow):
         self.context = context
         heading = ""
         if item is not None and context is None:
-            vessel = workspace.log.vessel(item.vessel_id)
+            vessel = workspace.vessel(item.vessel_id)
             heading = (
                 vessel.name
                 if compass_id is None
-                else f"{vessel.name} — {workspace.log.compass(compass_id).label}"
+                else f"{vessel.name} — {workspace.compass(compass_id).label}"
             )
             if damaged:
                 self.card_view.empty.setText("⚠ " + damaged[0].upper() + damaged[1:] + ".")
@@ -340,13 +341,13 @@ class MainWindow(QMainWindow):
 
     def _step_changed(self, step: int) -> None:
         with self._not_saved():
-            self.workspace.log.set_setting(TABLE_STEP, step)
+            self.workspace.set_setting(TABLE_STEP, step)
         self._picked(self.selected)
 
     def set_palette(self, name: str) -> None:
         self.palettes.apply(name)
         with self._not_saved():  # the colours change all the same
-            self.workspace.log.set_setting(PALETTE, name)
+            self.workspace.set_setting(PALETTE, name)
         self._palette_actions[name].setChecked(True)
 
     def _busy_changed(self, busy: bool, label: str) -> None:
@@ -380,7 +381,7 @@ class MainWindow(QMainWindow):
         if item is None:
             return
         if item.kind == "vessel":
-            vessel = self.workspace.log.vessel(item.vessel_id)
+            vessel = self.workspace.vessel(item.vessel_id)
             dialog = VesselDialog(
                 self,
                 name=vessel.name,
@@ -393,7 +394,7 @@ class MainWindow(QMainWindow):
                     self.workspace.update_vessel(item.vessel_id, *dialog.values())
                     self.refresh(item)
         elif item.kind == "compass" and item.compass_id is not None:
-            compass = self.workspace.log.compass(item.compass_id)
+            compass = self.workspace.compass(item.compass_id)
             dialog = CompassDialog(
                 self,
                 position=compass.position,
@@ -413,7 +414,7 @@ class MainWindow(QMainWindow):
             return
         try:
             if item.kind == "vessel":
-                vessel = self.workspace.log.vessel(item.vessel_id)
+                vessel = self.workspace.vessel(item.vessel_id)
                 count = self.workspace.vessel_records(item.vessel_id)
                 if confirm_delete(
                     self, self.tr("the vessel {name}").format(name=vessel.name), count
@@ -422,7 +423,7 @@ class MainWindow(QMainWindow):
                     self.selected = None
                     self.refresh()
             elif item.compass_id is not None:
-                compass = self.workspace.log.compass(item.compass_id)
+                compass = self.workspace.compass(item.compass_id)
                 count = self.workspace.compass_records(item.compass_id)
                 if confirm_delete(self, compass.label, count):
                     self.workspace.delete_compass(item.compass_id, with_records=count.has_records)
@@ -605,7 +606,7 @@ class MainWindow(QMainWindow):
             return None
         from compass_gui.ui.wizards import open_wizard  # the wizards load when first wanted
 
-        wizard = open_wizard(kind, self.workspace.log, compass_id, self.palettes, self)
+        wizard = open_wizard(kind, self.workspace, compass_id, self.palettes, self)
         if wizard is not None:
             self.wizard = wizard
             wizard.card_made.connect(self._card_made)
@@ -613,7 +614,7 @@ class MainWindow(QMainWindow):
         return wizard
 
     def _card_made(self, card: Card) -> None:
-        compass = self.workspace.log.compass(card.compass_id)  # type: ignore[arg-type]
+        compass = self.workspace.compass(card.compass_id)  # type: ignore[arg-type]
         self.refresh(NavigatorItem("card", compass.vessel_id, compass.id, card.id))  # type: ignore[arg-type]
         self.statusBar().showMessage(
             self.tr("New card issued on {date}.").format(date=card.issued.isoformat()), 10000
@@ -624,17 +625,16 @@ class MainWindow(QMainWindow):
     def _card_pages(self):  # type: ignore[no-untyped-def]
         assert self.context is not None and self.context.card.id is not None
         return self.printing.card_pages(
-            self.workspace.card_document(self.context.card.id),
+            self.workspace.card_document(self.context.card.id),  # read again and checked
             self.workspace.options().table_step_deg,
         )
 
     def _report_pages(self):  # type: ignore[no-untyped-def]
         assert self.context is not None and self.context.card.survey_id is not None
-        log = self.workspace.log
         return self.printing.report_pages(
-            log.export_survey(self.context.card.survey_id),
-            self.workspace.card_document(self.context.card.id),
-            self.workspace.options().table_step_deg,  # type: ignore[arg-type]
+            self.workspace.survey_record(self.context.card.survey_id),
+            self.workspace.card_document(self.context.card.id),  # type: ignore[arg-type]
+            self.workspace.options().table_step_deg,
         )
 
     @contextmanager
@@ -716,14 +716,13 @@ class MainWindow(QMainWindow):
     # --- settings and the rest ----------------------------------------------------------------
 
     def edit_settings(self) -> None:
-        log = self.workspace.log
-        dialog = SettingsDialog({s.key: log.setting(s) for s in ALL_SETTINGS}, self)
+        dialog = SettingsDialog(self.workspace.settings(), self)
         if dialog.exec():
             by_key = {s.key: s for s in ALL_SETTINGS}
             with self._not_saved():
                 for key, value in dialog.values().items():
                     try:
-                        log.set_setting(by_key[key], value)
+                        self.workspace.set_setting(by_key[key], value)
                     except ValueError as error:
                         self._report(error)
             self._picked(self.selected)

@@ -16,8 +16,8 @@ from PySide6.QtGui import QColor, QFont
 
 from compass_gui.core.history import CardHistory
 from compass_gui.core.model import DeviationModel
+from compass_gui.core.records import IssuedCard
 from compass_gui.core.swing import Observation
-from compass_gui.survey.workspace import CardContext
 from compass_gui.ui.palettes import Colours, PaletteManager
 
 __all__ = ["DeviationPlot", "HistoryPlot", "colour_legend", "style_axes", "timestamp"]
@@ -85,7 +85,7 @@ class DeviationPlot(pg.PlotWidget):
         palettes.changed.connect(self._restyle)
         self._restyle(palettes.colours)
 
-    def show_card(self, context: CardContext | None, tolerance_deg: float = 3.0) -> None:
+    def show_card(self, context: IssuedCard | None, tolerance_deg: float = 3.0) -> None:
         self.show_curve(
             context.model if context else None,
             context.observations if context else (),

@@ -3,7 +3,8 @@
 The pages are drawn by :mod:`compass_gui.report` (matplotlib, imported only
 now) off the GUI thread; the window only asks, shows progress, and paints the
 finished pages (SVG, vector) on a printer or in the print preview. The
-documents are read from the log on the GUI thread, which owns it.
+card and the survey are read from the log (and the card checked) on the GUI
+thread, which owns it, and handed over as frozen values: no JSON on the way.
 """
 
 from __future__ import annotations
@@ -20,7 +21,7 @@ from PySide6.QtWidgets import QWidget
 
 from compass_gui.core.accuracy import InstrumentErrors, UpdateErrors
 from compass_gui.core.coefficients import ExactCoefficients
-from compass_gui.core.documents import Field, card_from_document, survey_from_document
+from compass_gui.core.records import IssuedCard, SurveyRecord
 from compass_gui.ui.tasks import TaskRunner
 
 __all__ = ["Printing", "make_printer", "paint_pages"]
@@ -84,32 +85,23 @@ class Printing(QObject):
 
     # --- what to print ------------------------------------------------------------------
 
-    def card_pages(self, card_document: dict[str, Any], step: int) -> Pages:
+    def card_pages(self, card: IssuedCard, step: int) -> Pages:
         paper = self._paper()
 
         def pages() -> list[Any]:
             from compass_gui.report.card import card_print, render_card
 
-            return [
-                render_card(
-                    card_print(card_from_document(Field(card_document)), step_deg=step), paper
-                )
-            ]
+            return [render_card(card_print(card, step_deg=step), paper)]
 
         return pages
 
-    def report_pages(
-        self, survey_document: dict[str, Any], card_document: dict[str, Any] | None, step: int
-    ) -> Pages:
+    def report_pages(self, survey: SurveyRecord, card: IssuedCard | None, step: int) -> Pages:
         paper = self._paper()
 
         def pages() -> list[Any]:
             from compass_gui.report.survey import render_report
 
-            card = card_from_document(Field(card_document)) if card_document else None
-            return render_report(
-                survey_from_document(Field(survey_document)), card, paper=paper, step_deg=step
-            )
+            return render_report(survey, card, paper=paper, step_deg=step)
 
         return pages
 

@@ -39,7 +39,6 @@ def printed_pages(window, folder: Path) -> list[Path]:  # type: ignore[no-untype
     import numpy as np
 
     from compass_gui.core import InstrumentErrors, monte_carlo_update_errors
-    from compass_gui.core.documents import Field, card_from_document, survey_from_document
     from compass_gui.report.card import card_print, render_card
     from compass_gui.report.figures import error_figure
     from compass_gui.report.page import write_pdf
@@ -48,18 +47,15 @@ def printed_pages(window, folder: Path) -> list[Path]:  # type: ignore[no-untype
     if shutil.which("pdftoppm") is None:
         print("pdftoppm not found (apt-get install poppler-utils): printed pages skipped")
         return []
-    log = window.workspace.log
+    workspace = window.workspace
+    log = workspace.log
     compass = [c for v in log.vessels() if v.demo for c in log.compasses(v.id)][0]
     first, update = log.cards(compass.id)[:2]
-    card_doc = card_from_document(Field(log.export_card(first.id)))
+    card_doc = workspace.card_document(first.id)
     pdfs = {
         "printed-card": [render_card(card_print(card_doc))],
-        "printed-update-card": [
-            render_card(card_print(card_from_document(Field(log.export_card(update.id)))))
-        ],
-        "printed-report": render_report(
-            survey_from_document(Field(log.export_survey(first.survey_id))), card_doc
-        )[:1],
+        "printed-update-card": [render_card(card_print(workspace.card_document(update.id)))],
+        "printed-report": render_report(workspace.survey_record(first.survey_id), card_doc)[:1],
         "printed-error-plot": [
             error_figure(
                 InstrumentErrors(),

@@ -12,16 +12,14 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from compass_gui.core import CompassError
-from compass_gui.core.documents import (
-    Field,
-    card_from_document,
-    loads,
+from compass_gui.core.inputs import (
     read_instrument_errors,
     read_model,
     read_observations,
     read_shore,
-    survey_from_document,
 )
+from compass_gui.core.json_fields import Field, loads
+from compass_gui.core.record_json import card_from_document, survey_from_document
 from tests.fuzz_json import documents, text_of
 
 FAST = settings(deadline=None, suppress_health_check=[HealthCheck.too_slow])

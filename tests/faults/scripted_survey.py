@@ -61,8 +61,13 @@ Typed = tuple[str, str, str]  # compass, deviation, readings as typed ("" if not
 
 
 def say(*words: object) -> None:
-    """One protocol line, flushed at once: the test reads it while this process may die."""
-    print(*words, flush=True)
+    """One protocol line, flushed at once: the test reads it while this process may die.
+
+    Written with one call, so that a kill cannot cut a line in two (with
+    PYTHONUNBUFFERED, ``print`` writes each word and space separately).
+    """
+    sys.stdout.write(" ".join(str(word) for word in words) + "\n")
+    sys.stdout.flush()
 
 
 def _heading_text(value: float) -> str:
@@ -308,8 +313,8 @@ class ScriptedUser:
     def adjusted_ship(self, flow: FullCompensationFlow) -> Ship:
         """The ship with the correctors as Airy's steps confirmed so far left them (replayed)."""
         ship = self.survey_ship(flow)
-        for instruction, record in flow.airy_history():
-            if record.get("confirmed") and record.get("adjusted", True):
+        for instruction in flow.airy_history():
+            if instruction.record.confirmed and instruction.record.adjusted:
                 ship = self.turn(ship, instruction)
         return ship
 

@@ -422,6 +422,7 @@ def test_sigkill_while_entering_surveys(tmp_path: Path) -> None:
 
 
 @pytest.mark.slow
+@pytest.mark.timeout(1200)  # 200 kills: about 150 s, slower on a loaded machine
 def test_sigkill_many_times(tmp_path: Path) -> None:
     """The long run: 200 kills, about 3½ minutes."""
     stats = run_campaign(tmp_path, seed=80, kills=200)

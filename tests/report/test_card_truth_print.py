@@ -7,8 +7,7 @@ import math
 from pathlib import Path
 
 from compass_gui.core import Ship
-from compass_gui.core.documents import CardDocument
-from compass_gui.core.records import Card, Compass, UpdateRecord, Vessel
+from compass_gui.core.records import Card, Compass, IssuedCard, UpdateRecord, Vessel
 from compass_gui.core.single import single_heading_update
 from compass_gui.report.card import card_print, render_card
 from compass_gui.report.page import write_pdf
@@ -18,7 +17,7 @@ SHIP = Ship.example("compensated")
 
 
 def _printed(card: Card, tmp_path: Path) -> str:
-    document = CardDocument(
+    document = IssuedCard(
         Vessel("MV Truth", "9074729"), Compass(1, serial="T-1"), card, (), 2, (1, "2026-01-05")
     )
     path = tmp_path / "card.pdf"

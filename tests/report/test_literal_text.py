@@ -19,7 +19,13 @@ from typing import Any
 import pytest
 
 from compass_gui.core import InstrumentErrors
-from compass_gui.core.documents import Field, card_from_document, survey_from_document
+from compass_gui.core.json_fields import Field
+from compass_gui.core.record_json import (
+    card_from_document,
+    card_to_document,
+    survey_from_document,
+    survey_to_document,
+)
 from compass_gui.report.card import card_print, render_card
 from compass_gui.report.figures import error_figure
 from compass_gui.report.page import Page, figures_to_svg, write_pdf
@@ -56,8 +62,8 @@ def documents(tmp_path_factory: pytest.TempPathFactory) -> tuple[dict[str, Any],
         (vessel,) = log.vessels()
         (compass,) = log.compasses(vessel.id)
         card = log.cards(compass.id)[0]
-        card_document = copy.deepcopy(log.export_card(card.id))
-        survey_document = copy.deepcopy(log.export_survey(card.survey_id))
+        card_document = copy.deepcopy(card_to_document(log.issued_card(card.id)))
+        survey_document = copy.deepcopy(survey_to_document(log.survey_record(card.survey_id)))
     finally:
         log.close()
     for document in (card_document, survey_document):

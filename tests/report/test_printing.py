@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from compass_gui.core import DeviationModel, format_deviation, format_heading, table_headings
-from compass_gui.core.documents import Field, card_from_document, survey_from_document
+from compass_gui.core.record_json import card_to_document, survey_to_document
 from compass_gui.report.card import card_print, render_card
 from compass_gui.report.page import write_pdf
 from compass_gui.report.survey import render_report
@@ -50,7 +50,7 @@ def test_card_pdf_holds_everything_and_the_table_of_the_core(
     demo: CompassLog, tmp_path: Path, step: int
 ) -> None:
     card = _cards(demo)[0]
-    document = card_from_document(Field(demo.export_card(card.id)))
+    document = demo.issued_card(card.id)
     path = tmp_path / "card.pdf"
     write_pdf([render_card(card_print(document, step_deg=step))], path)
     text = pdf_text(path)
@@ -88,7 +88,7 @@ def test_card_pdf_holds_everything_and_the_table_of_the_core(
 
 def test_printed_texts_are_the_core_values(demo: CompassLog) -> None:
     card = _cards(demo)[0]
-    printed = card_print(card_from_document(Field(demo.export_card(card.id))))
+    printed = card_print(demo.issued_card(card.id))
     table = DeviationModel(card.coefficients).table_by_compass(
         table_headings(10, intercardinals=True)
     )
@@ -104,9 +104,7 @@ def test_printed_texts_are_the_core_values(demo: CompassLog) -> None:
 def test_an_update_card_says_how_it_was_made(demo: CompassLog, tmp_path: Path) -> None:
     update = _cards(demo)[1]
     path = tmp_path / "update.pdf"
-    write_pdf(
-        [render_card(card_print(card_from_document(Field(demo.export_card(update.id)))))], path
-    )
+    write_pdf([render_card(card_print(demo.issued_card(update.id)))], path)
     text = pdf_text(path, layout=False).replace("\n", " ")
     assert "Single-heading update of card 1 of" in text
     assert "on compass heading 063.0°" in text and "B and C restored" in text
@@ -117,8 +115,8 @@ def test_survey_report_has_every_observation_the_fit_and_the_card(
     demo: CompassLog, tmp_path: Path
 ) -> None:
     card = _cards(demo)[0]
-    survey = survey_from_document(Field(demo.export_survey(card.survey_id)))
-    pages = render_report(survey, card_from_document(Field(demo.export_card(card.id))))
+    survey = demo.survey_record(card.survey_id)
+    pages = render_report(survey, demo.issued_card(card.id))
     path = tmp_path / "report.pdf"
     write_pdf(pages, path)
     text = pdf_text(path)
@@ -201,9 +199,11 @@ def test_cli_card_refuses_bad_input_in_one_line(tmp_path: Path) -> None:
 def test_cli_report_from_an_exported_survey(demo: CompassLog, tmp_path: Path) -> None:
     card = _cards(demo)[0]
     (tmp_path / "survey.json").write_text(
-        json.dumps(demo.export_survey(card.survey_id)), encoding="utf-8"
+        json.dumps(survey_to_document(demo.survey_record(card.survey_id))), encoding="utf-8"
     )
-    (tmp_path / "card.json").write_text(json.dumps(demo.export_card(card.id)), encoding="utf-8")
+    (tmp_path / "card.json").write_text(
+        json.dumps(card_to_document(demo.issued_card(card.id))), encoding="utf-8"
+    )
     done = subprocess.run(
         [
             sys.executable,
@@ -241,3 +241,24 @@ def test_error_figure(tmp_path: Path) -> None:
         and "Best compass heading" in text
         and "Monte Carlo" in text
     )
+
+
+def test_a_withdrawn_reading_is_in_the_report_marked_and_out_of_the_fit(tmp_path: Path) -> None:
+    from compass_gui.core.record_json import survey_to_document
+
+    log = CompassLog.open(tmp_path / "log")
+    try:
+        seed_demo(log)
+        card = _cards(log)[0]
+        wrong = next(o for o in log.observations(card.survey_id) if o.phase == "residual")
+        log.withdraw_observation(wrong.id)
+        survey = log.survey_record(card.survey_id)
+        assert any(o.withdrawn for o in survey.log)  # kept, marked
+        document = survey_to_document(survey)
+        assert [e.get("withdrawn") for e in document["log"]].count(True) == 1
+        assert len(document["observations"]) == 7  # the swing without it
+        path = tmp_path / "report.pdf"
+        write_pdf(render_report(survey, log.issued_card(card.id)), path)
+        assert "WITHDRAWN" in pdf_text(path)
+    finally:
+        log.close()

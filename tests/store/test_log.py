@@ -14,11 +14,17 @@ from pathlib import Path
 import pytest
 
 from compass_gui.core import ExactCoefficients
-from compass_gui.core.documents import Field, card_from_document, survey_from_document
+from compass_gui.core.json_fields import Field
+from compass_gui.core.record_json import (
+    card_from_document,
+    card_to_document,
+    survey_from_document,
+    survey_to_document,
+)
 from compass_gui.core.records import Card, Compass, LogObservation, Survey, Vessel
+from compass_gui.core.settings import CARD_AGE_LIMIT_DAYS, PALETTE, TABLE_STEP
 from compass_gui.store import CompassLog, HasRecordsError, LogLockedError, RecordNotFoundError
 from compass_gui.store.schema import SCHEMA_VERSION, SchemaTooNewError
-from compass_gui.store.settings import CARD_AGE_LIMIT_DAYS, PALETTE, TABLE_STEP
 from compass_gui.survey.demo import seed_demo
 
 TODAY = dt.date(2026, 12, 13)
@@ -155,7 +161,7 @@ def test_demo_seed_and_export_import_round_trip(log: CompassLog, tmp_path: Path)
     (compass,) = log.compasses(demo.id)
     cards = log.cards(compass.id)
     assert [c.kind for c in cards] == ["full", "update", "update"]
-    exported = log.export_card(cards[0].id)
+    exported = card_to_document(log.issued_card(cards[0].id))
     assert len(exported["observations"]) == 8
     with CompassLog.open(tmp_path / "other") as other:
         imported = other.import_card(card_from_document(Field(exported)))
@@ -165,7 +171,7 @@ def test_demo_seed_and_export_import_round_trip(log: CompassLog, tmp_path: Path)
         assert vessel.name == demo.name and not vessel.demo
         assert len(other.card_observations(imported)) == 8
         survey = other.import_survey(
-            survey_from_document(Field(log.export_survey(cards[0].survey_id)))
+            survey_from_document(Field(survey_to_document(log.survey_record(cards[0].survey_id))))
         )
         assert len(other.observations(survey.id)) == len(log.observations(cards[0].survey_id))
         # importing again goes to the same vessel and compass, as a new card

@@ -13,6 +13,7 @@ from pathlib import Path
 import pytest
 
 from compass_gui.core.records import Vessel
+from compass_gui.core.settings import LOG_INITIALISED
 from compass_gui.store import (
     CompassLog,
     ForeignDatabaseError,
@@ -22,7 +23,6 @@ from compass_gui.store import (
 )
 from compass_gui.store.backups import KEEP_BACKUPS, backup_folder
 from compass_gui.store.log import DATABASE_NAME
-from compass_gui.store.settings import LOG_INITIALISED
 from compass_gui.survey.demo import seed_demo
 from compass_gui.survey.workspace import open_workspace
 

@@ -151,7 +151,7 @@ def test_not_adjusting_issues_a_table_with_b_and_c_as_found(log: CompassLog) -> 
 
 
 def test_an_unadjusted_update_may_get_a_short_provisional_validity(log: CompassLog) -> None:
-    from compass_gui.store.settings import PROVISIONAL_VALIDITY_DAYS
+    from compass_gui.core.settings import PROVISIONAL_VALIDITY_DAYS
 
     log.set_setting(PROVISIONAL_VALIDITY_DAYS, 14)
     compass_id = _compass_with_card(log)

@@ -12,6 +12,7 @@ from collections.abc import Callable, Sequence
 from PySide6.QtCore import QEvent, QObject, Qt, QTimer, Signal
 from PySide6.QtGui import QKeyEvent, QShowEvent
 from PySide6.QtWidgets import (
+    QAbstractButton,
     QAbstractItemView,
     QComboBox,
     QFormLayout,
@@ -30,7 +31,6 @@ from PySide6.QtWidgets import (
 
 from compass_gui.core.errors import CompassError, InputError
 from compass_gui.core.records import LogObservation
-from compass_gui.store import StoreError
 from compass_gui.survey.entries import (
     FIELD_LABELS,
     SOURCE_FIELDS,
@@ -39,6 +39,7 @@ from compass_gui.survey.entries import (
     ObservationEntry,
 )
 from compass_gui.survey.flow import SurveyFlow
+from compass_gui.survey.workspace import StoreError
 from compass_gui.ui.palettes import PaletteManager
 from compass_gui.ui.text import escape
 
@@ -330,11 +331,9 @@ class FlowPage(QWizardPage):
         return True
 
     def nextId(self) -> int:  # noqa: N802 - Qt's name
-        pages = self.flow.PAGES
-        index = pages.index(self.page_name)
-        if index == len(pages) - 1:
-            return -1
-        return pages.index(self.flow.next_page(self.page_name))
+        """The flow's next page on its way (-1 on the last: Finish)."""
+        following = self.flow.next_page(self.page_name)
+        return -1 if following == self.page_name else self.flow.PAGES.index(following)
 
 
 class FinishPage(FlowPage):
@@ -467,7 +466,13 @@ class EntryListPage(FlowPage):
 
 
 class FlowWizard(QWizard):
-    """A QWizard whose pages follow a flow; it remembers where the user is."""
+    """A QWizard whose pages follow a flow; it remembers where the user is.
+
+    Next and Back both go the flow's way: Next through the pages' ``nextId``,
+    Back through :meth:`back` — the flow's ``back()`` — and not QWizard's
+    history, which a resumed wizard does not have (it opens on the saved page).
+    QWizard's own Back button is therefore replaced by :attr:`back_button`.
+    """
 
     card_made = Signal(object)  # the new Card
 
@@ -483,10 +488,49 @@ class FlowWizard(QWizard):
         self.setOption(QWizard.WizardOption.HaveFinishButtonOnEarlyPages, False)
         self.resize(900, 720)
         palettes.changed.connect(self._restyle)
-        # Back moves the flow too, so that a resumed wizard opens where the user was
-        self.currentIdChanged.connect(
-            lambda index: index >= 0 and self.flow.go_to(self.flow.PAGES[index])
+        self.setOption(QWizard.WizardOption.HaveCustomButton1, True)
+        self.setButtonText(
+            QWizard.WizardButton.CustomButton1, self.buttonText(QWizard.WizardButton.BackButton)
         )
+        self.setButtonLayout(
+            [
+                QWizard.WizardButton.Stretch,
+                QWizard.WizardButton.CustomButton1,
+                QWizard.WizardButton.NextButton,
+                QWizard.WizardButton.FinishButton,
+                QWizard.WizardButton.CancelButton,
+            ]
+        )
+        self.back_button.setAutoDefault(False)
+        self.back_button.clicked.connect(self.back)
+        # every page shown moves the flow too, so that a resumed wizard opens where the user was
+        self.currentIdChanged.connect(self._shown)
+
+    @property
+    def back_button(self) -> QAbstractButton:
+        """Back, as the flow goes back (see the class)."""
+        return self.button(QWizard.WizardButton.CustomButton1)
+
+    def _shown(self, index: int) -> None:
+        if index < 0:
+            return
+        page = self.flow.PAGES[index]
+        self.flow.go_to(page)
+        has_previous = self.flow.previous_page(page) is not None
+        self.back_button.setVisible(has_previous)
+        self.back_button.setEnabled(has_previous)
+
+    def back(self) -> None:
+        """Go to the flow's previous page (skipping what is not on the way now)."""
+        if self.currentId() < 0:
+            return
+        current = self.flow.PAGES[self.currentId()]
+        if self.flow.previous_page(current) is None:
+            return
+        self.flow.go_to(current)
+        previous = self.flow.back()
+        self.setStartId(self.flow.PAGES.index(previous))
+        self.restart()  # the previous page, initialised afresh from the flow
 
     def showEvent(self, event: QShowEvent) -> None:  # noqa: N802 - Qt's name
         super().showEvent(event)

@@ -23,7 +23,6 @@ from compass_gui.core.angles import format_deviation, format_heading
 from compass_gui.core.coefficients import COEFFICIENT_NAMES, ShieldingConstants
 from compass_gui.core.errors import CompassError, InputError
 from compass_gui.core.records import Correctors, MagnetSet
-from compass_gui.store.settings import RESIDUAL_TOLERANCE_DEG
 from compass_gui.survey.full import (
     AIRY_SEQUENCE,
     CHECKLIST,
@@ -292,15 +291,16 @@ class _Airy(FlowPage):
             )
         rows = flow.airy_history()
         self.history.setRowCount(len(rows))
-        for index, (instruction, record) in enumerate(rows):
+        for index, instruction in enumerate(rows):
+            record = instruction.record
             cells = (
                 f"{instruction.step.magnetic_deg:03.0f}° {instruction.step.name}",
                 format_deviation(instruction.observed_deg),
                 self.tr(_CORRECTOR[instruction.step.coefficient]),
                 format_deviation(instruction.advice.change_deg)
-                if record.get("adjusted", True)
+                if record.adjusted
                 else self.tr("not moved"),
-                self.tr("yes") if record.get("confirmed") else self.tr("…"),
+                self.tr("yes") if record.confirmed else self.tr("…"),
             )
             for column, text in enumerate(cells):
                 self.history.setItem(index, column, QTableWidgetItem(text))
@@ -418,19 +418,17 @@ class _Fit(FlowPage):
         if not fit.warnings:
             lines.append(self.tr("No warnings: the swing is well spread and every reading fits."))
         self.numbers.setText("<br>".join(lines))
-        self.plot.show_curve(
-            fit.model, flow.swing_observations(), flow.log.setting(RESIDUAL_TOLERANCE_DEG)
-        )
+        self.plot.show_curve(fit.model, flow.swing_observations(), flow.residual_tolerance_deg)
         rows = flow.residual_table()
         self.residuals.setRowCount(len(rows))
-        for index, (compass, observed, fitted, residual, suspect) in enumerate(rows):
+        for index, row in enumerate(rows):
             for column, text in enumerate(
                 (
-                    format_heading(compass),
-                    format_deviation(observed, 2),
-                    format_deviation(fitted, 2),
-                    format_deviation(residual, 2),
-                    self.tr("suspect") if suspect else "",
+                    format_heading(row.compass_deg),
+                    format_deviation(row.observed_deg, 2),
+                    format_deviation(row.fitted_deg, 2),
+                    format_deviation(row.residual_deg, 2),
+                    self.tr("suspect") if row.suspect else "",
                 )
             ):
                 self.residuals.setItem(index, column, QTableWidgetItem(text))

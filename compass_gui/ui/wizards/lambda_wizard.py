@@ -9,7 +9,6 @@ from PySide6.QtWidgets import QHBoxLayout, QLineEdit, QPushButton, QWidget
 
 from compass_gui.core.angles import format_deviation, format_heading
 from compass_gui.core.errors import CompassError, InputError
-from compass_gui.core.model import DeviationModel
 from compass_gui.core.shielding import LAMBDA_REQUIRED_REL
 from compass_gui.survey.shielding_flow import SHIP_HEADINGS_NEEDED, LambdaFlow
 from compass_gui.survey.workspace import StoreError
@@ -226,8 +225,9 @@ class _Result(FlowPage):
             + "".join(f"<br>⚠ {escape(w)}" for w in fit.warnings)
         )
         headings = np.arange(0.0, 360.5, 2.0)
-        _, h = DeviationModel(fit.coefficients).deviation_by_compass(headings)
-        self.curve.setData(headings, fit.lam * h, pen=pg.mkPen(colours.curve, width=2))
+        self.curve.setData(
+            headings, flow.ratio_curve(fit, headings), pen=pg.mkPen(colours.curve, width=2)
+        )
         observations = flow.ship_observations()
         self.points.setData(
             [o.compass_deg for o in observations],

@@ -13,10 +13,10 @@ from PySide6.QtWidgets import (
 
 from compass_gui.core.angles import format_deviation, format_heading
 from compass_gui.core.coefficients import ShieldingConstants
+from compass_gui.core.correctors import Advice
 from compass_gui.core.errors import CompassError
 from compass_gui.core.model import DeviationModel
 from compass_gui.core.swing import Observation
-from compass_gui.survey.correctors import Advice
 from compass_gui.survey.update import ERROR_FIELDS, UpdateFlow
 from compass_gui.ui.palettes import PaletteManager
 from compass_gui.ui.plots import DeviationPlot

@@ -11,9 +11,20 @@ spheres athwartships reduce a positive D, more so the closer they are.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 
-__all__ = ["CORRECTOR_NAMES", "Advice", "advice"]
+from compass_gui.core.angles import wrap360
+from compass_gui.core.coefficients import harmonic_deviation, harmonic_term
+
+__all__ = [
+    "CORRECTOR_NAMES",
+    "Advice",
+    "AiryCorrection",
+    "advice",
+    "airy_correction",
+    "estimate_after_observation",
+]
 
 CORRECTOR_NAMES = {"B": "fore-and-aft magnets", "C": "athwartship magnets", "D": "spheres"}
 _REDUCING_RED_END = {"B": "forward", "C": "starboard"}
@@ -64,3 +75,37 @@ def advice(coefficient: str, change_deg: float) -> Advice:
     reducing, increasing = _REDUCING_RED_END[coefficient], _INCREASING_RED_END[coefficient]
     strengthen, weaken = (reducing, increasing) if change_deg < 0 else (increasing, reducing)
     return Advice(coefficient, change_deg, CORRECTOR_NAMES[coefficient], strengthen, weaken)
+
+
+@dataclass(frozen=True)
+class AiryCorrection:
+    """What one step of Airy's sequence asks of its corrector."""
+
+    change_deg: float  # the change of the step's coefficient (negative: reduce it)
+    target_compass_deg: float  # what the compass reads when the corrector is set
+
+
+def airy_correction(
+    coefficient: str,
+    fraction: float,
+    magnetic_deg: float,
+    compass_deg: float,
+    deviation_deg: float,
+) -> AiryCorrection:
+    """Remove ``fraction`` of the deviation observed on a step with the corrector of ``coefficient``.
+
+    The deviation left is (1 − fraction)·δ, so the compass is brought to read
+    the magnetic heading less that; the coefficient changes by the removed
+    part over its harmonic factor on the heading.
+    """
+    change = -fraction * deviation_deg / harmonic_term(coefficient, compass_deg)
+    target = wrap360(magnetic_deg - (1.0 - fraction) * deviation_deg)
+    return AiryCorrection(change, target)
+
+
+def estimate_after_observation(
+    estimates_deg: Mapping[str, float], coefficient: str, compass_deg: float, deviation_deg: float
+) -> float:
+    """The running estimate of ``coefficient`` made to fit a deviation observed on one heading."""
+    miss = deviation_deg - harmonic_deviation(estimates_deg, compass_deg)
+    return estimates_deg.get(coefficient, 0.0) + miss / harmonic_term(coefficient, compass_deg)

@@ -7,7 +7,7 @@ import math
 import numpy as np
 
 from compass_gui.core import Ship
-from compass_gui.survey.correctors import advice
+from compass_gui.core.correctors import advice
 
 
 def _deviation(ship: Ship, magnetic: float) -> float:

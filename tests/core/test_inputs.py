@@ -1,31 +1,20 @@
-"""Reading JSON documents: every bad value is reported at its path."""
+"""The CLI's input readers: every bad value is reported at its path."""
 
 from __future__ import annotations
 
 import pytest
 
 from compass_gui.core import InputError
-from compass_gui.core.documents import (
-    Field,
-    loads,
+from compass_gui.core.inputs import (
     read_instrument_errors,
+    read_lambda,
     read_model,
     read_observations,
     read_shore,
 )
-from compass_gui.core.model import DeviationModel
+from compass_gui.core.json_fields import Field
 
 COEFFICIENTS = {"A": 0.2, "B": 1.5, "C": -2.0, "D": 3.0, "E": 0.1}
-
-
-def test_loads_refuses_nan_and_reports_syntax_errors_with_place() -> None:
-    with pytest.raises(InputError, match="NaN is not a number"):
-        loads('{"a": NaN}')
-    with pytest.raises(InputError, match="line 2, column 1"):
-        loads('{"a": 1,\n}')
-    with pytest.raises(InputError, match="not text"):
-        loads(b"\xff\xfe\x00")
-    assert loads(b'\xef\xbb\xbf{"a": 1}') == {"a": 1}  # a BOM from Windows editors
 
 
 def test_paths_in_messages() -> None:
@@ -95,73 +84,9 @@ def test_shore_and_sigma() -> None:
         read_instrument_errors(Field({"force": 1}, "sigma"))
 
 
-@pytest.mark.parametrize(
-    ("text", "message"),
-    [
-        ('{"a": 1e400}', "a: the number is too large"),
-        ('{"a": [1, ' + "9" * 400 + "]}", r"a\[1\]: a number of 400 digits"),
-        ('{"a": ' + "1" * 5000 + "}", "a: a number of 5000 digits"),
-        ('{"c": {"A": 1, "A": 2}}', "duplicate key 'A' in c"),
-    ],
-)
-def test_loads_refuses_overflow_and_duplicate_keys(text: str, message: str) -> None:
-    with pytest.raises(InputError, match=message):
-        loads(text)
-
-
 def test_decimal_commas_in_lists_and_lambda_range() -> None:
     assert read_shore(Field(["44,8", 45], "shore_force")).mean == pytest.approx(44.9)
-    from compass_gui.core.documents import read_lambda
-
     assert read_lambda(Field(1.999, "lambda")) == 1.999
     for value in (0, -1, 2, 2.5, "nan", 1e308):
         with pytest.raises(InputError, match="^lambda: "):
             read_lambda(Field(value, "lambda"))
-
-
-CARD = {
-    "vessel": {"name": "MV Test"},
-    "compass": {},
-    "date": "2026-12-13",
-    "coefficients": COEFFICIENTS,
-}
-
-
-@pytest.mark.parametrize(
-    ("change", "message"),
-    [
-        ({"version": 2}, "newer compass_gui; update the program"),
-        ({"version": 0}, "not a version"),
-        ({"version": "1"}, "version number"),
-        ({"date": "1899-12-31"}, "outside 1900–2100"),
-        ({"valid_until": "2101-01-01"}, "outside 1900–2100"),
-        ({"update": 2.0}, "update: expected an object"),
-        ({"correctors": {"b_magnets": 5}}, "correctors.b_magnets: expected an object"),
-        ({"correctors": {"b_magnets": {"count": "x"}}}, "correctors.b_magnets.count"),
-        ({"number": 1e308}, "number: expected a whole number"),
-        ({"harmonics": {**COEFFICIENTS, "B": 9.0}}, "harmonics.B: .* contradicts"),
-        ({"table": [{"compass": 90, "deviation": 9}]}, r"table\[0\].deviation: .* contradicts"),
-    ],
-)
-def test_card_documents_refused_with_a_reason(change: dict[str, object], message: str) -> None:
-    from compass_gui.core.documents import card_from_document
-
-    with pytest.raises(InputError, match=message):
-        card_from_document(Field({**CARD, **change}))
-
-
-def test_exported_card_with_harmonics_and_an_old_table() -> None:
-    from compass_gui.core.documents import card_from_document, old_table_departure
-
-    exact = read_model(Field({"coefficients": COEFFICIENTS}))
-    card = card_from_document(Field({**CARD, "harmonics": exact.harmonics().as_dict()}))
-    assert card.table == ()
-    rows = [{"compass": h, "deviation": 1.0} for h in range(0, 360, 45)]
-    rows[2]["deviation"] = 3.0
-    old = card_from_document(
-        Field({**{k: v for k, v in CARD.items() if k != "coefficients"}, "table": rows})
-    )
-    assert len(old.table) == 8
-    departure = old_table_departure(old.table, DeviationModel(old.card.coefficients))
-    assert departure.compass_deg == 90.0 and departure.largest_deg > 0.5
-    assert departure.warning and "check it" in departure.warning

@@ -1,6 +1,7 @@
 """Every setting declared once: key, type, default, limits and a translatable description.
 
-The values live in the compass log itself (table ``setting``), so a test's
+Plain declarations (no Qt, no SQL), so every layer may name a setting. The
+values live in the compass log itself (table ``setting``), so a test's
 temporary data folder isolates them and a corrupt config file cannot happen.
 """
 

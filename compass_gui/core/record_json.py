@@ -1,0 +1,472 @@
+"""Cards and surveys as JSON files: written and read only at the file boundary.
+
+:func:`card_to_document` and :func:`survey_to_document` write an
+:class:`~compass_gui.core.records.IssuedCard` or a
+:class:`~compass_gui.core.records.SurveyRecord` as the program exports it;
+:func:`card_from_document` and :func:`survey_from_document` read one back,
+refusing every hostile value at its path (the vessel's IMO number checked).
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import math
+from dataclasses import fields
+from typing import Any
+
+from compass_gui.core.coefficients import ShieldingConstants
+from compass_gui.core.errors import InputError
+from compass_gui.core.inputs import (
+    MAX_COEFFICIENT_DEG,
+    read_force,
+    read_lambda,
+    read_model,
+    read_observations,
+    read_shore_values,
+    read_table,
+)
+from compass_gui.core.json_fields import Field, describe_kind, short_repr
+from compass_gui.core.records import (
+    CARD_KINDS,
+    COMPASS_POSITIONS,
+    MAIN_PHASE,
+    Card,
+    Compass,
+    Correctors,
+    IssuedCard,
+    LogObservation,
+    Survey,
+    SurveyRecord,
+    UpdateRecord,
+    Vessel,
+    check_imo,
+    main_observations,
+)
+from compass_gui.core.swing import Observation
+
+__all__ = [
+    "CARD_FORMAT",
+    "DOCUMENT_VERSION",
+    "SURVEY_FORMAT",
+    "card_from_document",
+    "card_to_document",
+    "survey_from_document",
+    "survey_to_document",
+]
+
+CARD_FORMAT = "compass_gui card"
+SURVEY_FORMAT = "compass_gui survey"
+DOCUMENT_VERSION = 1
+
+
+KNOWN_VERSIONS = (1,)
+FIRST_YEAR, LAST_YEAR = 1900, 2100
+
+
+def _check_version(doc: Field, what: str) -> None:
+    """Refuse a document of a version this program does not know (absent: the current one)."""
+    sub = doc.get("version")
+    if sub is None:
+        return
+    value = sub.value
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise sub.error(
+            f"expected the {what} format's version number, like {DOCUMENT_VERSION}, got {describe_kind(value)}"
+        )
+    if value > max(KNOWN_VERSIONS):
+        raise sub.error(
+            f"version {value} was written by a newer compass_gui; update the program "
+            f"(this one reads version {DOCUMENT_VERSION})"
+        )
+    if value not in KNOWN_VERSIONS:
+        raise sub.error(
+            f"{value} is not a version of the {what} format (this program reads {DOCUMENT_VERSION})"
+        )
+
+
+def _check_year(field: Field, year: int) -> None:
+    if not FIRST_YEAR <= year <= LAST_YEAR:
+        raise field.error(f"the year {year} is outside {FIRST_YEAR}–{LAST_YEAR}; check the date")
+
+
+def _date(field: Field) -> dt.date:
+    value = field.value
+    if not isinstance(value, str):
+        raise field.error(f"expected a date like 2026-03-14, got {describe_kind(value)}")
+    try:
+        date = dt.date.fromisoformat(value.strip()[:10])
+    except ValueError:
+        raise field.error(f"{short_repr(value)} is not a date like 2026-03-14") from None
+    _check_year(field, date.year)
+    return date
+
+
+def _datetime(field: Field) -> dt.datetime:
+    value = field.value
+    if not isinstance(value, str):
+        raise field.error(
+            f"expected a date and time like 2026-03-14T09:30:00, got {describe_kind(value)}"
+        )
+    try:
+        moment = dt.datetime.fromisoformat(value.strip())
+    except ValueError:
+        raise field.error(
+            f"{short_repr(value)} is not a date and time like 2026-03-14T09:30:00"
+        ) from None
+    _check_year(field, moment.year)
+    return moment
+
+
+def _text(doc: Field, key: str, limit: int = 400) -> str:
+    sub = doc.get(key)
+    if sub is None:
+        return ""
+    if not isinstance(sub.value, str | int | float) or isinstance(sub.value, bool):
+        raise sub.error(f"expected text, got {describe_kind(sub.value)}")
+    text = str(sub.value).strip()
+    if len(text) > limit:
+        raise sub.error(f"is longer than {limit} characters")
+    return text
+
+
+def _vessel_and_compass(doc: Field) -> tuple[Vessel, Compass]:
+    vessel_doc = doc["vessel"]
+    name = _text(vessel_doc, "name")
+    if not name:
+        raise InputError(vessel_doc._child_path("name"), "a vessel needs a name")
+    try:
+        imo = check_imo(_text(vessel_doc, "imo"))
+    except InputError as error:
+        raise InputError(vessel_doc._child_path("imo"), error.message) from None
+    vessel = Vessel(name, imo, _text(vessel_doc, "call_sign"))
+    compass_doc = doc["compass"]
+    position = _text(compass_doc, "position").lower() or "standard"
+    if position not in COMPASS_POSITIONS:
+        raise InputError(
+            compass_doc._child_path("position"), f"must be one of {', '.join(COMPASS_POSITIONS)}"
+        )
+    compass = Compass(
+        None,
+        position,
+        _text(compass_doc, "maker"),
+        _text(compass_doc, "model"),
+        _text(compass_doc, "serial"),  # type: ignore[arg-type]
+    )
+    return vessel, compass
+
+
+def _vessel_compass_json(vessel: Vessel, compass: Compass) -> dict[str, Any]:
+    return {
+        "vessel": {"name": vessel.name, "imo": vessel.imo, "call_sign": vessel.call_sign},
+        "compass": {
+            "position": compass.position,
+            "maker": compass.maker,
+            "model": compass.model,
+            "serial": compass.serial,
+        },
+    }
+
+
+def card_to_document(issued: IssuedCard) -> dict[str, Any]:
+    """A card as JSON: what ``compass-cli table`` and ``card`` read, and what import takes back.
+
+    ``coefficients`` are the exact ones in degrees (×180/π, full precision);
+    ``harmonics`` and ``constants`` are for the reader only. An old card's
+    ``table`` is not written: the log keeps it as the card's observations.
+    """
+    card, number, previous = issued.card, issued.number, issued.previous
+    document: dict[str, Any] = {
+        "format": CARD_FORMAT,
+        "version": DOCUMENT_VERSION,
+        **_vessel_compass_json(issued.vessel, issued.compass),
+        "date": card.issued.isoformat(),
+        "kind": card.kind,
+        "observer": card.observer,
+        "place": card.place,
+        "valid_until": card.valid_until.isoformat() if card.valid_until else None,
+        "notes": card.notes,
+        "coefficients": card.coefficients.degrees(),
+        "lambda": card.lam,
+        "harmonics": issued.model.harmonics().as_dict(),
+        "constants": ShieldingConstants.from_coefficients(card.coefficients).as_dict(),
+        "correctors": card.correctors.as_dict(),
+    }
+    if card.update is not None:
+        document["update"] = card.update.as_dict()
+    if number is not None:
+        document["number"] = number
+    if previous is not None:
+        document["previous"] = {"number": previous[0], "date": previous[1]}
+    if issued.observations:
+        document["observations"] = [_observation_json(o) for o in issued.observations]
+    return document
+
+
+def _observation_json(o: Observation) -> dict[str, Any]:
+    item: dict[str, Any] = {"compass": o.compass_deg}
+    if o.deviation_deg is not None:
+        item["deviation"] = o.deviation_deg
+    if o.force is not None:
+        item["force"] = o.force
+    return item
+
+
+_READ_ERRORS = (KeyError, TypeError, ValueError, OverflowError, AttributeError, IndexError)
+
+
+def _reason(error: Exception) -> str:
+    if isinstance(error, KeyError):
+        return f"{short_repr(error.args[0] if error.args else '?')} is missing"
+    return short_repr(str(error), 120) if str(error) else type(error).__name__
+
+
+def _read_update(field: Field) -> UpdateRecord:
+    """A single-heading update record; every hostile value becomes an InputError at its path."""
+    field._object()
+    if field.has("compass"):
+        field["compass"].heading()
+    for key in ("deviation",):
+        if field.has(key):
+            field[key].deviation()
+    for key in ("force", "shore_force"):
+        if field.has(key):
+            read_force(field[key])
+    for key in ("found", "delta"):
+        if field.has(key):
+            _coefficient_pair(field[key])
+    for key in ("table_change", "tolerance"):
+        if field.has(key):
+            field[key].bounded(0.0, 180.0, "1.0", "an angle in degrees")
+    if field.has("adjusted") and not isinstance(field["adjusted"].value, bool):
+        raise field["adjusted"].error(
+            f"expected true or false, got {describe_kind(field['adjusted'].value)}"
+        )
+    check = field.get("check")
+    if check is not None:
+        check._object()
+        if check.has("compass"):
+            check["compass"].heading()
+        if check.has("deviation"):
+            check["deviation"].deviation()
+        if check.has("confirmed") and not isinstance(check["confirmed"].value, bool):
+            raise check["confirmed"].error(
+                f"expected true, false or null, got {describe_kind(check['confirmed'].value)}"
+            )
+    if field.has("source"):
+        _text(field, "source")
+    try:
+        record = UpdateRecord.from_dict(field.value)
+    except _READ_ERRORS as error:
+        raise field.error(f"is not a single-heading update record: {_reason(error)}") from None
+    for item in fields(record):
+        value = getattr(record, item.name)
+        if isinstance(value, float) and not math.isfinite(value):
+            raise field.error(f"{item.name} must be a finite number, got {value!r}")
+    return record
+
+
+def _coefficient_pair(field: Field) -> None:
+    for name in ("B", "C"):
+        sub = field[name]
+        value = sub.number("2.5")
+        if abs(value) > MAX_COEFFICIENT_DEG:
+            raise sub.error(f"{value:g}° is not a deviation coefficient; write degrees, like 2.5")
+
+
+MAX_MAGNETS = 100
+
+
+def _read_correctors(field: Field | None) -> Correctors:
+    """The correctors' positions; every hostile value becomes an InputError at its path."""
+    if field is None:
+        return Correctors()
+    field._object()
+    for key in ("b_magnets", "c_magnets"):
+        magnets = field.get(key)
+        if magnets is None:
+            continue
+        magnets._object()
+        if magnets.has("count"):
+            magnets["count"].integer(0, MAX_MAGNETS, "2")
+        for text in ("size", "position", "red_end"):
+            _text(magnets, text)
+    for key in ("spheres", "flinders_bar", "heeling_magnet"):
+        _text(field, key)
+    _text(field, "note", 4000)
+    try:
+        return Correctors.from_dict(field.value)
+    except _READ_ERRORS as error:
+        raise field.error(f"is not a record of corrector positions: {_reason(error)}") from None
+
+
+MAX_CARD_NUMBER = 1_000_000
+
+
+def card_from_document(doc: Field) -> IssuedCard:
+    """Read a card document (as exported, or as little as vessel, compass, date, coefficients, λ)."""
+    doc._object()
+    if doc.has("format") and doc["format"].value != CARD_FORMAT:
+        raise doc["format"].error(
+            f"this is a {short_repr(doc['format'].value)} file, not a deviation card"
+        )
+    _check_version(doc, "card")
+    vessel, compass = _vessel_and_compass(doc)
+    model = read_model(doc)
+    table: tuple[Observation, ...] = tuple(read_table(doc["table"])) if doc.has("table") else ()
+    lam = read_lambda(doc["lambda"]) if doc.has("lambda") else None
+    kind = _text(doc, "kind") or "imported"
+    if kind not in CARD_KINDS:
+        raise doc["kind"].error(f"must be one of {', '.join(CARD_KINDS)}")
+    update = _read_update(doc["update"]) if doc.has("update") else None
+    correctors = _read_correctors(doc.get("correctors"))
+    issued = _date(doc["date"])
+    # may be before the date: an update that left the compass out of tolerance keeps the old expiry
+    valid_until = _date(doc["valid_until"]) if doc.has("valid_until") else None
+    try:
+        card = Card(
+            compass_id=None,
+            issued=issued,
+            kind=kind,  # type: ignore[arg-type]
+            coefficients=model.coefficients,
+            lam=lam,
+            correctors=correctors,
+            observer=_text(doc, "observer"),
+            place=_text(doc, "place"),
+            valid_until=valid_until,
+            notes=_text(doc, "notes", 4000),
+            update=update,
+        )
+    except InputError:
+        raise
+    except _READ_ERRORS as error:
+        raise doc.error(f"is not a deviation card: {_reason(error)}") from None
+    observations: tuple[Observation, ...] = ()
+    if doc.has("observations"):
+        observations = tuple(read_observations(doc["observations"], deviation=False, force=False))
+    number = doc["number"].integer(1, MAX_CARD_NUMBER, "3") if doc.has("number") else None
+    previous = None
+    if doc.has("previous"):
+        before = doc["previous"]
+        previous = (
+            before["number"].integer(1, MAX_CARD_NUMBER, "2"),
+            _date(before["date"]).isoformat(),
+        )
+    return IssuedCard(vessel, compass, card, observations, number, previous, table)
+
+
+def survey_to_document(record: SurveyRecord) -> dict[str, Any]:
+    """A survey as JSON: every observation as entered under ``log``.
+
+    ``observations`` (the residual swing, or the ship's deflector readings)
+    and ``shore_force`` make it a document ``compass-cli fit``/``lambda`` read.
+    """
+    survey, log = record.survey, record.log
+    shore = [f for o in log if o.phase == "shore" and not o.withdrawn for f in o.forces]
+    document: dict[str, Any] = {
+        "format": SURVEY_FORMAT,
+        "version": DOCUMENT_VERSION,
+        **_vessel_compass_json(record.vessel, record.compass),
+        "kind": survey.kind,
+        "status": survey.status,
+        "started": survey.started.isoformat(timespec="seconds"),
+        "finished": survey.finished.isoformat(timespec="seconds") if survey.finished else None,
+        "place": survey.place,
+        "observer": survey.observer,
+        "observations": [_observation_json(o) for o in main_observations(log, survey.kind)],
+        "log": [
+            {
+                "phase": o.phase,
+                "entered": o.entered.isoformat(timespec="seconds"),
+                "compass": o.compass_deg,
+                "deviation": o.deviation_deg,
+                "source": o.source,
+                "inputs": o.inputs,
+                "forces": list(o.forces),
+                "note": o.note,
+                **({"withdrawn": True} if o.withdrawn else {}),
+            }
+            for o in log
+        ],
+        "state": survey.state,
+    }
+    if shore:
+        document["shore_force"] = shore
+    return document
+
+
+def survey_from_document(doc: Field) -> SurveyRecord:
+    """Read a survey document; without a ``log``, its ``observations`` become the log."""
+    if not doc.has("format") or doc["format"].value != SURVEY_FORMAT:
+        found = doc["format"].value if doc.has("format") else "no format"
+        raise doc.error(f"this is not a compass_gui survey file ({short_repr(found)})")
+    _check_version(doc, "survey")
+    vessel, compass = _vessel_and_compass(doc)
+    kind = _text(doc, "kind")
+    if kind not in ("full", "lambda", "update"):
+        raise InputError("kind", "must be full, lambda or update")
+    status = _text(doc, "status") or "finished"
+    if status not in ("open", "finished", "abandoned"):
+        raise InputError("status", "must be open, finished or abandoned")
+    state = doc.get("state")
+    if state is not None and not isinstance(state.value, dict):
+        raise state.error("expected an object {…}")
+    survey = Survey(
+        compass_id=None,
+        kind=kind,  # type: ignore[arg-type]
+        started=_datetime(doc["started"]),
+        status=status,  # type: ignore[arg-type]
+        place=_text(doc, "place"),
+        observer=_text(doc, "observer"),
+        state=state.value if state is not None else {},
+        finished=_datetime(doc["finished"]) if doc.has("finished") else None,
+    )
+    if survey.finished is not None:
+        try:
+            early = survey.finished < survey.started
+        except TypeError:  # one with a time zone, one without
+            raise doc["finished"].error(
+                "give both times with a time zone, or both without"
+            ) from None
+        if early:
+            raise doc["finished"].error(
+                f"{survey.finished.isoformat()} is before the survey started "
+                f"({survey.started.isoformat()}); check the times"
+            )
+    log: list[LogObservation] = []
+    if doc.has("log"):
+        for item in doc["log"].items():
+            inputs = item.get("inputs")
+            if inputs is not None and not isinstance(inputs.value, dict):
+                raise inputs.error("expected an object {…}")
+            forces = [read_force(f) for f in item["forces"].items()] if item.has("forces") else []
+            log.append(
+                LogObservation(
+                    survey_id=None,
+                    phase=_text(item, "phase") or "residual",
+                    entered=_datetime(item["entered"]),
+                    compass_deg=item["compass"].heading() if item.has("compass") else None,
+                    deviation_deg=item["deviation"].deviation() if item.has("deviation") else None,
+                    source=_text(item, "source") or "direct",
+                    inputs=inputs.value if inputs is not None else {},
+                    forces=tuple(forces),
+                    note=_text(item, "note", 4000),
+                    withdrawn=item.has("withdrawn") and item["withdrawn"].value is True,
+                )
+            )
+    else:
+        phase = MAIN_PHASE[kind]  # type: ignore[index]
+        for o in read_observations(doc["observations"], deviation=False, force=False):
+            log.append(
+                LogObservation(
+                    None,
+                    phase,
+                    survey.started,
+                    o.compass_deg,
+                    o.deviation_deg,
+                    forces=(o.force,) if o.force else (),
+                )
+            )
+        if doc.has("shore_force"):
+            readings = read_shore_values(doc["shore_force"])
+            log.append(LogObservation(None, "shore", survey.started, forces=tuple(readings)))
+    return SurveyRecord(vessel, compass, survey, tuple(log))
