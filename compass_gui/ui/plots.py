@@ -27,10 +27,6 @@ _CURVE_HEADINGS = np.arange(0.0, 360.5, 1.0)
 _HEADING_TICKS = [[(h, f"{h % 360:03d}") for h in range(0, 361, 45)]]
 
 
-def _tr(text: str) -> str:
-    return QCoreApplication.translate("plots", text)
-
-
 def timestamp(day: dt.date) -> float:
     """Seconds since the epoch at noon of the day (DST never moves a card to another day)."""
     return dt.datetime.combine(day, dt.time(12, 0)).timestamp()
@@ -64,8 +60,10 @@ class DeviationPlot(pg.PlotWidget):
         self._observations: tuple[Observation, ...] = ()
         self._tolerance = 3.0
         plot = self.getPlotItem()
-        plot.setLabel("bottom", _tr("Compass heading"), units="°")
-        plot.setLabel("left", _tr("Deviation, easterly +"), units="°")
+        plot.setLabel("bottom", QCoreApplication.translate("plots", "Compass heading"), units="°")
+        plot.setLabel(
+            "left", QCoreApplication.translate("plots", "Deviation, easterly +"), units="°"
+        )
         plot.getAxis("bottom").setTicks(_HEADING_TICKS)
         plot.setXRange(0, 360, padding=0.02)
         plot.setMenuEnabled(False)
@@ -166,7 +164,9 @@ class HistoryPlot(pg.GraphicsLayoutWidget):
         self._palettes = palettes
         self._history: CardHistory | None = None
         self.coefficients = self.addPlot(row=0, col=0, axisItems={"bottom": pg.DateAxisItem()})
-        self.coefficients.setLabel("left", _tr("Coefficient"), units="°")
+        self.coefficients.setLabel(
+            "left", QCoreApplication.translate("plots", "Coefficient"), units="°"
+        )
         self.coefficients.addLegend(offset=(10, 10))
         self.lam = self.addPlot(row=1, col=0, axisItems={"bottom": pg.DateAxisItem()})
         self.lam.setLabel("left", "λ")
@@ -282,7 +282,11 @@ class HistoryPlot(pg.GraphicsLayoutWidget):
         if history.is_old:
             self.old_region.setRegion((timestamp(limit), today))
             self.old_region.show()
-            self.age_label.setText(_tr("card {days} days old").format(days=history.age_days))
+            self.age_label.setText(
+                QCoreApplication.translate("plots", "card {days} days old").format(
+                    days=history.age_days
+                )
+            )
         else:
             self.old_region.hide()
             self.age_label.setText("")

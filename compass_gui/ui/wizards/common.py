@@ -177,9 +177,10 @@ class EntryEditor(QWidget):
             edit.setPlaceholderText(EXAMPLES[name])
             tip = FIELD_LABELS.get(name, name)
             if name == "readings":
-                tip += self.tr(
-                    " — several may be given, separated by spaces"
-                    + (" (optional)" if readings_optional else "")
+                tip += (
+                    self.tr(" — several may be given, separated by spaces (optional)")
+                    if readings_optional
+                    else self.tr(" — several may be given, separated by spaces")
                 )
             edit.setToolTip(tip)
             edit.textEdited.connect(self._edited)

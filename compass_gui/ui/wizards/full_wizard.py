@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from PySide6.QtCore import QCoreApplication
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication
 from PySide6.QtWidgets import (
     QCheckBox,
     QComboBox,
@@ -47,7 +47,16 @@ from compass_gui.ui.wizards.lambda_wizard import ReadingsPage
 
 __all__ = ["FullWizard", "MagnetSetEditor"]
 
-_CORRECTOR = {"B": "fore-and-aft magnets (B)", "C": "athwartship magnets (C)", "D": "spheres (D)"}
+# marked for lupdate here, translated where shown
+_CORRECTOR = {
+    "B": QT_TRANSLATE_NOOP("FullWizard", "fore-and-aft magnets (B)"),
+    "C": QT_TRANSLATE_NOOP("FullWizard", "athwartship magnets (C)"),
+    "D": QT_TRANSLATE_NOOP("FullWizard", "spheres (D)"),
+}
+
+
+def _corrector(coefficient: str) -> str:
+    return QCoreApplication.translate("FullWizard", _CORRECTOR[coefficient])
 
 
 class MagnetSetEditor(QWidget):
@@ -258,7 +267,7 @@ class _Airy(FlowPage):
                     total=len(AIRY_SEQUENCE),
                     heading=step.magnetic_deg,
                     name=step.name,
-                    corrector=self.tr(_CORRECTOR[step.coefficient]),
+                    corrector=_corrector(step.coefficient),
                     part=part,
                     expected=format_deviation(flow.predicted(step.magnetic_deg)),
                 )
@@ -278,7 +287,7 @@ class _Airy(FlowPage):
                     compass=format_heading(pending.compass_deg),
                     part=self.tr("all") if pending.step.fraction == 1.0 else self.tr("half"),
                     remove=format_deviation(pending.remove_deg),
-                    corrector=self.tr(_CORRECTOR[pending.step.coefficient]),
+                    corrector=_corrector(pending.step.coefficient),
                     advice=pending.advice.describe(),
                     target=format_heading(pending.target_compass_deg),
                 )
@@ -296,7 +305,7 @@ class _Airy(FlowPage):
             cells = (
                 f"{instruction.step.magnetic_deg:03.0f}° {instruction.step.name}",
                 format_deviation(instruction.observed_deg),
-                self.tr(_CORRECTOR[instruction.step.coefficient]),
+                _corrector(instruction.step.coefficient),
                 format_deviation(instruction.advice.change_deg)
                 if record.adjusted
                 else self.tr("not moved"),
@@ -307,17 +316,14 @@ class _Airy(FlowPage):
         super().refresh()
 
 
-def _tr(text: str) -> str:
-    return QCoreApplication.translate("FullWizard", text)
-
-
 def _swing_page(flow: FullCompensationFlow) -> EntryListPage:
     return EntryListPage(
         flow,
         "swing",
-        _tr("Residual swing"),
-        _tr(
-            "The deviation on at least eight headings — any headings, more is better — with the deflector's readings if you have them."
+        QCoreApplication.translate("FullWizard", "Residual swing"),
+        QCoreApplication.translate(
+            "FullWizard",
+            "The deviation on at least eight headings — any headings, more is better — with the deflector's readings if you have them.",
         ),
         prefix="swing",
         phase="residual",
@@ -325,7 +331,13 @@ def _swing_page(flow: FullCompensationFlow) -> EntryListPage:
         add=flow.add_swing,
         check=flow.check_swing_entry,
         typed=lambda: bool(flow.entry("swing").text("compass")),
-        columns=[_tr("Compass"), _tr("Deviation"), _tr("From"), _tr("Deflector"), _tr("Note")],
+        columns=[
+            QCoreApplication.translate("FullWizard", "Compass"),
+            QCoreApplication.translate("FullWizard", "Deviation"),
+            QCoreApplication.translate("FullWizard", "From"),
+            QCoreApplication.translate("FullWizard", "Deflector"),
+            QCoreApplication.translate("FullWizard", "Note"),
+        ],
         row=lambda o: (
             format_heading(o.compass_deg),  # type: ignore[arg-type]
             format_deviation(o.deviation_deg),  # type: ignore[arg-type]
@@ -333,9 +345,9 @@ def _swing_page(flow: FullCompensationFlow) -> EntryListPage:
             " ".join(f"{v:g}" for v in o.forces),
             o.note,
         ),
-        count=lambda: _tr("{done} headings (at least {needed})").format(
-            done=flow.headings_done(), needed=RESIDUAL_HEADINGS_NEEDED
-        ),
+        count=lambda: QCoreApplication.translate(
+            "FullWizard", "{done} headings (at least {needed})"
+        ).format(done=flow.headings_done(), needed=RESIDUAL_HEADINGS_NEEDED),
     )
 
 

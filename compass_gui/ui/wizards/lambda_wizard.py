@@ -124,17 +124,14 @@ class ReadingsPage(FlowPage):
         super().refresh()
 
 
-def _tr(text: str) -> str:
-    return QCoreApplication.translate("LambdaWizard", text)
-
-
 def _ship_page(flow: LambdaFlow) -> EntryListPage:
     return EntryListPage(
         flow,
         "ship",
-        _tr("The deflector aboard"),
-        _tr(
-            "On eight headings spread round the compass: the compass heading and the deflector's reading(s); the deviation if known (the card predicts it otherwise)."
+        QCoreApplication.translate("LambdaWizard", "The deflector aboard"),
+        QCoreApplication.translate(
+            "LambdaWizard",
+            "On eight headings spread round the compass: the compass heading and the deflector's reading(s); the deviation if known (the card predicts it otherwise).",
         ),
         prefix="ship",
         phase="ship",
@@ -142,17 +139,25 @@ def _ship_page(flow: LambdaFlow) -> EntryListPage:
         add=flow.add_ship,
         check=flow.check_ship_entry,
         typed=lambda: any(flow.entry("ship").text(n) for n in ("compass", "readings")),
-        columns=[_tr("Compass"), _tr("Readings"), _tr("Mean"), _tr("Deviation"), _tr("Note")],
+        columns=[
+            QCoreApplication.translate("LambdaWizard", "Compass"),
+            QCoreApplication.translate("LambdaWizard", "Readings"),
+            QCoreApplication.translate("LambdaWizard", "Mean"),
+            QCoreApplication.translate("LambdaWizard", "Deviation"),
+            QCoreApplication.translate("LambdaWizard", "Note"),
+        ],
         row=lambda o: (
             format_heading(o.compass_deg, 1),  # type: ignore[arg-type]
             " ".join(f"{v:g}" for v in o.forces),
             f"{o.force:.2f}" if o.force else "",
-            format_deviation(o.deviation_deg) if o.deviation_deg is not None else _tr("card"),
+            format_deviation(o.deviation_deg)
+            if o.deviation_deg is not None
+            else QCoreApplication.translate("LambdaWizard", "card"),
             o.note,
         ),
-        count=lambda: _tr("{done} of {needed} headings").format(
-            done=flow.headings_done(), needed=SHIP_HEADINGS_NEEDED
-        ),
+        count=lambda: QCoreApplication.translate(
+            "LambdaWizard", "{done} of {needed} headings"
+        ).format(done=flow.headings_done(), needed=SHIP_HEADINGS_NEEDED),
     )
 
 
