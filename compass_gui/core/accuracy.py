@@ -86,6 +86,18 @@ class UpdateErrors:
         worst_of_two = np.round(np.maximum(self.m_B_deg, self.m_C_deg), 9)
         return float(self.compass_deg[int(np.argmax(worst_of_two))])
 
+    def largest_gap(self, other: UpdateErrors) -> float:
+        """The largest difference of m_B or m_C from ``other``'s on the same headings (degrees).
+
+        >>> one = UpdateErrors(np.array([0.0]), np.array([1.0]), np.array([0.5]))
+        >>> one.largest_gap(UpdateErrors(np.array([0.0]), np.array([0.98]), np.array([0.53])))
+        0.03
+        """
+        if not np.array_equal(self.compass_deg, other.compass_deg):
+            raise ValueError("the two are not on the same headings")
+        gaps = np.abs(np.concatenate([self.m_B_deg - other.m_B_deg, self.m_C_deg - other.m_C_deg]))
+        return round(float(np.max(gaps)), 12)
+
 
 def update_errors(
     compass_deg: np.ndarray | float,

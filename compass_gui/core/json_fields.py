@@ -22,7 +22,7 @@ __all__ = ["Field", "describe_kind", "loads", "short_repr"]
 _MAX_INT_DIGITS = 300
 
 
-class _Duplicate(dict):  # type: ignore[type-arg]
+class _Duplicate(dict):
     """An object in which a key was given twice (reported with its path by :func:`_check_values`)."""
 
     key: str = ""

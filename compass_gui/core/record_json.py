@@ -150,7 +150,7 @@ def _vessel_and_compass(doc: Field) -> tuple[Vessel, Compass]:
         position,
         _text(compass_doc, "maker"),
         _text(compass_doc, "model"),
-        _text(compass_doc, "serial"),  # type: ignore[arg-type]
+        _text(compass_doc, "serial"),
     )
     return vessel, compass
 
@@ -326,7 +326,7 @@ def card_from_document(doc: Field) -> IssuedCard:
         card = Card(
             compass_id=None,
             issued=issued,
-            kind=kind,  # type: ignore[arg-type]
+            kind=kind,
             coefficients=model.coefficients,
             lam=lam,
             correctors=correctors,

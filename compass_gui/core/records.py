@@ -24,6 +24,8 @@ from compass_gui.core.swing import Observation
 __all__ = [
     "CARD_KINDS",
     "COMPASS_POSITIONS",
+    "CompassPosition",
+    "SurveyKind",
     "Card",
     "Compass",
     "Correctors",
@@ -70,8 +72,21 @@ def check_imo(imo: str) -> str:
     return text
 
 
+class _Stored:
+    """A record the log may have stored: ``id`` is None until it has."""
+
+    id: int | None
+
+    @property
+    def key(self) -> int:
+        """The id of a stored record (ValueError for one not stored yet)."""
+        if self.id is None:
+            raise ValueError(f"this {type(self).__name__.lower()} has not been stored yet")
+        return self.id
+
+
 @dataclass(frozen=True)
-class Vessel:
+class Vessel(_Stored):
     """A ship: its name, IMO number and call sign."""
 
     name: str
@@ -86,7 +101,7 @@ class Vessel:
 
 
 @dataclass(frozen=True)
-class Compass:
+class Compass(_Stored):
     """A magnetic compass aboard: where it stands and what it is."""
 
     vessel_id: int | None
@@ -342,7 +357,7 @@ def _optional_finite(value: Any) -> float | None:
 
 
 @dataclass(frozen=True)
-class Card:
+class Card(_Stored):
     """A deviation card: one per compensation or update, never overwritten."""
 
     compass_id: int | None
@@ -375,7 +390,7 @@ class Card:
 
 
 @dataclass(frozen=True)
-class Survey:
+class Survey(_Stored):
     """A survey of one compass: the procedure, when, by whom, and the wizard's state."""
 
     compass_id: int | None
@@ -390,7 +405,7 @@ class Survey:
 
 
 @dataclass(frozen=True)
-class LogObservation:
+class LogObservation(_Stored):
     """One observation as entered during a survey.
 
     ``phase`` says where in the procedure it was taken (``"airy"``,

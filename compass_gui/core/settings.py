@@ -43,7 +43,7 @@ class Setting(Generic[T]):
             raise ValueError(f"{self.key}: must be at least {self.minimum}")
         if self.maximum is not None and value > self.maximum:  # type: ignore[operator]
             raise ValueError(f"{self.key}: must be at most {self.maximum}")
-        return value  # type: ignore[no-any-return]
+        return value
 
     def decode(self, stored: str | None) -> T:
         """The stored value, or the default if none is stored or it no longer fits."""

@@ -186,14 +186,18 @@ def fit_swing(
     if shore_force is not None and shore_force <= 0.0:
         raise InputError("shore_force", f"must be a positive reading, got {shore_force:g}")
     ratio = np.array(
-        [o.force / shore_force if with_force and o.force is not None else np.nan for o in used]
+        [
+            o.force / shore_force
+            if shore_force is not None and with_force and o.force is not None
+            else np.nan
+            for o in used
+        ]
     )
     has_force = ~np.isnan(ratio)
 
     x = _linear_start(z, delta_obs)
     sigma_d = math.radians(deviation_sigma_deg)
-    lam = float(np.mean(ratio[has_force])) if with_force else None
-    params = np.append(x, lam) if with_force else x
+    params = np.append(x, float(np.mean(ratio[has_force]))) if with_force else x
 
     def build(values: np.ndarray) -> tuple[np.ndarray, np.ndarray, DeviationModel]:
         model = DeviationModel(ExactCoefficients.from_array(values[:5]))

@@ -347,7 +347,7 @@ def _curve(axes: Axes, printed: CardPrint) -> None:
         )
         axes.plot(
             [o.compass_deg for o in observed],
-            [o.deviation_deg for o in observed],
+            [o.deviation_deg or 0.0 for o in observed],  # all observed: none is None
             "o",
             color="black",
             markersize=3.5,

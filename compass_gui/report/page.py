@@ -21,7 +21,7 @@ __all__ = ["PAPER_MM", "Page", "figures_to_svg", "print_style", "write_pdf"]
 
 MM_PER_INCH = 25.4
 PAPER_MM = {"A4": (210.0, 297.0), "Letter": (215.9, 279.4)}
-_STYLE = {
+_STYLE: dict[str, Any] = {
     "pdf.fonttype": 3,  # the text stays text (searchable); 42 (TrueType) costs 0.5 s of subsetting
     "svg.fonttype": "none",
     "font.family": "DejaVu Sans",
@@ -40,7 +40,7 @@ _STYLE = {
 @contextmanager
 def print_style() -> Iterator[None]:
     """Black on white, fonts that travel, whatever the user's matplotlib settings."""
-    with matplotlib.rc_context(_STYLE):
+    with matplotlib.rc_context(_STYLE):  # type: ignore[arg-type]  # the stubs list every rc key as a Literal
         yield
 
 

@@ -100,13 +100,13 @@ def _backup_files(folder: Path) -> list[Path]:
         entries = list(backup_folder(folder).iterdir())
     except FileNotFoundError:
         return []
-    return sorted((p for p in entries if _order(p) and p.is_file()), key=_order)  # type: ignore[arg-type, return-value]
+    return sorted((p for p in entries if _order(p) and p.is_file()), key=_order)  # type: ignore[arg-type]
 
 
 def open_backup(path: Path) -> LogConnection:
     """A read-only connection to a backup (it never changes the file)."""
     uri = f"file:{quote(str(Path(path).resolve()))}?mode=ro"
-    return sqlite3.connect(uri, uri=True, factory=LogConnection)  # type: ignore[return-value]
+    return sqlite3.connect(uri, uri=True, factory=LogConnection)
 
 
 def read_backup(path: Path) -> BackupInfo:

@@ -190,7 +190,7 @@ def translate(error: sqlite3.Error, path: Path | None, action: str = "write") ->
     else:
         cls = _mixed(type(error))
     translated = cls(message, path=path, reason=reason, code=code, action=action)
-    translated.sqlite_errorcode = getattr(error, "sqlite_errorcode", None)  # type: ignore[attr-defined]
+    translated.sqlite_errorcode = getattr(error, "sqlite_errorcode", None)  # type: ignore[assignment]  # None for errors made in Python
     return translated
 
 
@@ -259,7 +259,7 @@ class LogConnection(sqlite3.Connection):
                 fault.raised += 1
                 raise fault.error(fault.message)
 
-    def cursor(self, factory: Any = None) -> sqlite3.Cursor:
+    def cursor(self, factory: Any = None) -> sqlite3.Cursor:  # type: ignore[override]  # the stubs overload on the factory's type
         return super().cursor(factory or LogCursor)
 
     def execute(self, sql: str, parameters: Any = (), /) -> sqlite3.Cursor:

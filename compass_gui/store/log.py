@@ -302,7 +302,8 @@ class CompassLog:
             for r in self._all("SELECT * FROM vessel ORDER BY demo, name COLLATE NOCASE, id")
         ]
 
-    def vessel(self, vessel_id: int) -> Vessel:
+    def vessel(self, vessel_id: int | None) -> Vessel:
+        vessel_id = self._id(vessel_id, "vessel")
         return self._vessel(
             self._one("SELECT * FROM vessel WHERE id = ?", (vessel_id,), f"vessel {vessel_id}")
         )
@@ -320,13 +321,14 @@ class CompassLog:
             "UPDATE vessel SET name = ?, imo = ?, call_sign = ? WHERE id = ?",
             (vessel.name.strip(), vessel.imo, vessel.call_sign.strip(), vessel.id),
         )
-        return self.vessel(vessel.id)  # type: ignore[arg-type]
+        return self.vessel(vessel.id)
 
-    def vessel_records(self, vessel_id: int) -> RecordCount:
+    def vessel_records(self, vessel_id: int | None) -> RecordCount:
+        vessel_id = self._id(vessel_id, "vessel")
         (compasses,) = self._db.execute(
             "SELECT count(*) FROM compass WHERE vessel_id = ?", (vessel_id,)
         ).fetchone()
-        totals = [self.compass_records(c.id) for c in self.compasses(vessel_id)]  # type: ignore[arg-type]
+        totals = [self.compass_records(c.id) for c in self.compasses(vessel_id)]
         return RecordCount(
             compasses,
             sum(t.cards for t in totals),
@@ -334,8 +336,9 @@ class CompassLog:
             sum(t.observations for t in totals),
         )
 
-    def delete_vessel(self, vessel_id: int, *, with_records: bool = False) -> None:
+    def delete_vessel(self, vessel_id: int | None, *, with_records: bool = False) -> None:
         """Delete a vessel; with cards or surveys only if ``with_records`` confirms it."""
+        vessel_id = self._id(vessel_id, "vessel")
         vessel = self.vessel(vessel_id)
         count = self.vessel_records(vessel_id)
         if count.has_records and not with_records:
@@ -351,7 +354,8 @@ class CompassLog:
             row["vessel_id"], row["position"], row["maker"], row["model"], row["serial"], row["id"]
         )
 
-    def compasses(self, vessel_id: int) -> list[Compass]:
+    def compasses(self, vessel_id: int | None) -> list[Compass]:
+        vessel_id = self._id(vessel_id, "vessel")
         order = "CASE position WHEN 'standard' THEN 0 WHEN 'steering' THEN 1 ELSE 2 END, serial, id"
         return [
             self._compass(r)
@@ -360,7 +364,8 @@ class CompassLog:
             )
         ]
 
-    def compass(self, compass_id: int) -> Compass:
+    def compass(self, compass_id: int | None) -> Compass:
+        compass_id = self._id(compass_id, "compass")
         return self._compass(
             self._one("SELECT * FROM compass WHERE id = ?", (compass_id,), f"compass {compass_id}")
         )
@@ -378,7 +383,7 @@ class CompassLog:
                 _now(),
             ),
         )
-        return self.compass(cursor.lastrowid)  # type: ignore[arg-type]
+        return self.compass(cursor.lastrowid)
 
     def update_compass(self, compass: Compass) -> Compass:
         self.compass(self._id(compass.id, "compass"))
@@ -392,9 +397,10 @@ class CompassLog:
                 compass.id,
             ),
         )
-        return self.compass(compass.id)  # type: ignore[arg-type]
+        return self.compass(compass.id)
 
-    def compass_records(self, compass_id: int) -> RecordCount:
+    def compass_records(self, compass_id: int | None) -> RecordCount:
+        compass_id = self._id(compass_id, "compass")
         (cards,) = self._db.execute(
             "SELECT count(*) FROM card WHERE compass_id = ?", (compass_id,)
         ).fetchone()
@@ -407,8 +413,9 @@ class CompassLog:
         ).fetchone()
         return RecordCount(0, cards, surveys, observations)
 
-    def delete_compass(self, compass_id: int, *, with_records: bool = False) -> None:
+    def delete_compass(self, compass_id: int | None, *, with_records: bool = False) -> None:
         """Delete a compass; with cards or surveys only if ``with_records`` confirms it."""
+        compass_id = self._id(compass_id, "compass")
         compass = self.compass(compass_id)
         count = self.compass_records(compass_id)
         if count.has_records and not with_records:
@@ -463,8 +470,9 @@ class CompassLog:
             seal=tuple(json.loads(row["seal"])) if row["seal"] else (),
         )
 
-    def cards(self, compass_id: int) -> list[Card]:
+    def cards(self, compass_id: int | None) -> list[Card]:
         """Every card of a compass, oldest first."""
+        compass_id = self._id(compass_id, "compass")
         return [
             self._card(r)
             for r in self._all(
@@ -472,13 +480,15 @@ class CompassLog:
             )
         ]
 
-    def card(self, card_id: int) -> Card:
+    def card(self, card_id: int | None) -> Card:
+        card_id = self._id(card_id, "card")
         return self._card(
             self._one("SELECT * FROM card WHERE id = ?", (card_id,), f"card {card_id}")
         )
 
-    def current_card(self, compass_id: int) -> Card | None:
+    def current_card(self, compass_id: int | None) -> Card | None:
         """The card in force: the newest by date of issue (then by entry)."""
+        compass_id = self._id(compass_id, "compass")
         rows = self._all(
             "SELECT * FROM card WHERE compass_id = ? ORDER BY issued DESC, id DESC LIMIT 1",
             (compass_id,),
@@ -516,7 +526,7 @@ class CompassLog:
                 json.dumps(card_seal(card.coefficients)),
             ),
         )
-        return self.card(cursor.lastrowid)  # type: ignore[arg-type]
+        return self.card(cursor.lastrowid)
 
     def card_observations(self, card: Card) -> list[Observation]:
         """The swing the card was made from (for the plot), if any; InputError for an unreadable reading."""
@@ -525,17 +535,18 @@ class CompassLog:
         survey = self.survey(card.survey_id)
         return main_observations(self.observations(card.survey_id), survey.kind)
 
-    def issued_card(self, card_id: int) -> IssuedCard:
+    def issued_card(self, card_id: int | None) -> IssuedCard:
         """The card with its vessel, compass, swing, number among its compass's cards and the one before.
 
         Not checked here (the workspace checks it before anything shows it).
         A swing that cannot be read (a reading stored as NaN) marks the card
         damaged rather than failing, so that the check tells it.
         """
+        card_id = self._id(card_id, "card")
         card = self.card(card_id)
-        compass = self.compass(card.compass_id)  # type: ignore[arg-type]
-        vessel = self.vessel(compass.vessel_id)  # type: ignore[arg-type]
-        cards = self.cards(compass.id)  # type: ignore[arg-type]
+        compass = self.compass(card.compass_id)
+        vessel = self.vessel(compass.vessel_id)
+        cards = self.cards(compass.id)
         index = next(i for i, c in enumerate(cards) if c.id == card.id)
         previous = (index, cards[index - 1].issued.isoformat()) if index > 0 else None
         observations: tuple[Observation, ...] = ()
@@ -566,7 +577,8 @@ class CompassLog:
             id=row["id"],
         )
 
-    def surveys(self, compass_id: int) -> list[Survey]:
+    def surveys(self, compass_id: int | None) -> list[Survey]:
+        compass_id = self._id(compass_id, "compass")
         return [
             self._survey(r)
             for r in self._all(
@@ -586,7 +598,8 @@ class CompassLog:
             args.append(kind)
         return [self._survey(r) for r in self._all(sql + " ORDER BY started DESC, id DESC", args)]
 
-    def survey(self, survey_id: int) -> Survey:
+    def survey(self, survey_id: int | None) -> Survey:
+        survey_id = self._id(survey_id, "survey")
         return self._survey(
             self._one("SELECT * FROM survey WHERE id = ?", (survey_id,), f"survey {survey_id}")
         )
@@ -606,11 +619,11 @@ class CompassLog:
                 json.dumps(survey.state),
             ),
         )
-        return self.survey(cursor.lastrowid)  # type: ignore[arg-type]
+        return self.survey(cursor.lastrowid)
 
     def save_survey_state(
         self,
-        survey_id: int,
+        survey_id: int | None,
         state: dict[str, Any],
         *,
         place: str | None = None,
@@ -621,6 +634,7 @@ class CompassLog:
         One UPDATE (one commit) per call: it runs at every keystroke. A place
         or observer of None keeps what the survey has.
         """
+        survey_id = self._id(survey_id, "survey")
         cursor = self._db.execute(
             "UPDATE survey SET state = ?, place = COALESCE(?, place), observer = COALESCE(?, observer) WHERE id = ?",
             (json.dumps(state), place, observer, survey_id),
@@ -628,7 +642,8 @@ class CompassLog:
         if cursor.rowcount == 0:
             raise RecordNotFoundError(f"survey {survey_id} is not in the compass log")
 
-    def finish_survey(self, survey_id: int, status: str = "finished") -> None:
+    def finish_survey(self, survey_id: int | None, status: str = "finished") -> None:
+        survey_id = self._id(survey_id, "survey")
         if status not in ("finished", "abandoned"):
             raise ValueError(f"a survey ends finished or abandoned, not {status!r}")
         self.survey(survey_id)
@@ -692,15 +707,16 @@ class CompassLog:
 
     # --- import and export ------------------------------------------------------------
 
-    def survey_record(self, survey_id: int) -> SurveyRecord:
+    def survey_record(self, survey_id: int | None) -> SurveyRecord:
         """The survey with its vessel, compass and every observation, withdrawn ones marked so.
 
         The report lists the withdrawn readings (marked) and the export keeps
         them: nothing entered is lost; the computations leave them out.
         """
+        survey_id = self._id(survey_id, "survey")
         survey = self.survey(survey_id)
-        compass = self.compass(survey.compass_id)  # type: ignore[arg-type]
-        vessel = self.vessel(compass.vessel_id)  # type: ignore[arg-type]
+        compass = self.compass(survey.compass_id)
+        vessel = self.vessel(compass.vessel_id)
         return SurveyRecord(
             vessel, compass, survey, tuple(self.observations(survey_id, include_withdrawn=True))
         )
@@ -718,7 +734,7 @@ class CompassLog:
                 break
         if found is None:
             return None, None
-        for known_compass in self.compasses(found.id):  # type: ignore[arg-type]
+        for known_compass in self.compasses(found.id):
             same_serial = compass.serial and known_compass.serial == compass.serial
             same_place = not compass.serial and known_compass.position == compass.position
             if same_serial or same_place:
@@ -740,7 +756,7 @@ class CompassLog:
             return None
         if isinstance(document, IssuedCard):
             new = document.card
-            for card in self.cards(compass.id):  # type: ignore[arg-type]
+            for card in self.cards(compass.id):
                 same = (card.issued, card.kind) == (new.issued, new.kind) and _close(
                     card.lam, new.lam
                 )
@@ -749,9 +765,9 @@ class CompassLog:
                 if same and float(abs(difference).max()) < 1e-12:
                     return card
             return None
-        for survey in self.surveys(compass.id):  # type: ignore[arg-type]
+        for survey in self.surveys(compass.id):
             if (survey.kind, survey.started) == (document.survey.kind, document.survey.started):
-                logged = self.observations(survey.id, include_withdrawn=True)  # type: ignore[arg-type]
+                logged = self.observations(survey.key, include_withdrawn=True)
                 if len(logged) == len(document.log):
                     return survey
         return None
@@ -793,7 +809,7 @@ class CompassLog:
                             forces=(o.force,) if o.force else (),
                         )
                     )
-            previous = self.current_card(compass.id)  # type: ignore[arg-type]
+            previous = self.current_card(compass.id)
             return self.add_card(
                 replace(
                     document.card,

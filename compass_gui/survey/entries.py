@@ -129,9 +129,9 @@ class ObservationEntry:
     def from_dict(cls, data: dict[str, object] | None) -> ObservationEntry:
         data = data or {}
         texts = data.get("texts") or {}
-        return cls(
-            str(data.get("source") or "direct"), {str(k): str(v) for k, v in dict(texts).items()}
-        )  # type: ignore[call-overload]
+        if not isinstance(texts, dict):
+            texts = {}
+        return cls(str(data.get("source") or "direct"), {str(k): str(v) for k, v in texts.items()})
 
 
 @dataclass(frozen=True)

@@ -20,6 +20,7 @@ from compass_gui.core.records import (
     Compass,
     LogObservation,
     Survey,
+    SurveyKind,
     Vessel,
     phase_observations,
     shore_values,
@@ -76,7 +77,7 @@ class _Raised:
 class SurveyFlow:
     """Base of the three procedures. Subclasses set :attr:`KIND` and :attr:`WAY` (PAGES follows)."""
 
-    KIND: ClassVar[str] = ""
+    KIND: ClassVar[SurveyKind]  # set by each procedure
     WAY: ClassVar[tuple[Page, ...]] = ()
     PAGES: ClassVar[tuple[str, ...]] = ()  # the names of WAY, in order
 
@@ -92,9 +93,9 @@ class SurveyFlow:
         self.state: dict[str, Any] = dict(survey.state)
         self.state.setdefault("page", self.PAGES[0])
         self.state.setdefault("fields", {})
-        self.compass: Compass = log.compass(survey.compass_id)  # type: ignore[arg-type]
-        self.vessel: Vessel = log.vessel(self.compass.vessel_id)  # type: ignore[arg-type]
-        self.card: Card | None = usable_card(log, self.compass.id)[0]  # type: ignore[arg-type]
+        self.compass: Compass = log.compass(survey.compass_id)
+        self.vessel: Vessel = log.vessel(self.compass.vessel_id)
+        self.card: Card | None = usable_card(log, self.compass.key)[0]
         self._now = now
         self.unsaved = ""  # why the typed state is not in the log yet ('' when it is)
         # what was derived, with the inputs it was derived from (see :meth:`derived`)
@@ -145,7 +146,7 @@ class SurveyFlow:
                 observer=observer,
                 state={"page": cls.PAGES[0], "fields": {"observer": observer}},
             )
-        )  # type: ignore[arg-type]
+        )
         return cls(log, survey, now=now)
 
     @classmethod
@@ -165,7 +166,7 @@ class SurveyFlow:
 
     def abandon(self) -> None:
         """End the survey unfinished; what was observed stays in the log."""
-        self.log.finish_survey(self.survey.id, "abandoned")  # type: ignore[arg-type]
+        self.log.finish_survey(self.survey.id, "abandoned")
 
     # --- time, pages and typed fields -----------------------------------------------------
 
@@ -242,7 +243,7 @@ class SurveyFlow:
                 self.state,
                 place=fields.get("place"),
                 observer=fields.get("observer"),
-            )  # type: ignore[arg-type]
+            )
         except StoreError as error:
             self.unsaved = str(error)
         else:
@@ -280,7 +281,7 @@ class SurveyFlow:
     def observations(self, phase: str) -> list[LogObservation]:
         """The phase's observations in force (read from the log once after each write of the flow)."""
         if self._observations is None:
-            self._observations = self.log.observations(self.survey.id)  # type: ignore[arg-type]
+            self._observations = self.log.observations(self.survey.key)
         return [o for o in self._observations if o.phase == phase]
 
     def _written(self) -> None:
@@ -378,8 +379,8 @@ class SurveyFlow:
         card = self.new_card()
         with self.log.transaction():
             stored = self.log.add_card(card)
-            self.log.finish_survey(self.survey.id)  # type: ignore[arg-type]
-        self.survey = self.log.survey(self.survey.id)  # type: ignore[arg-type]
+            self.log.finish_survey(self.survey.id)
+        self.survey = self.log.survey(self.survey.id)
         try:
             self.log.backup()  # a finished survey is worth a rolling backup
         except StoreError as error:

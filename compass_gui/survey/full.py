@@ -332,9 +332,9 @@ class FullCompensationFlow(SurveyFlow):
                 check = self.check_swing_entry()
                 if not check.ok:
                     return check.problem
-            missing = RESIDUAL_HEADINGS_NEEDED - self.headings_done() - (1 if typed else 0)
-            if missing > 0:
-                return f"The residual swing needs deviations on {missing} more heading(s) (at least eight, any headings)"
+            short = RESIDUAL_HEADINGS_NEEDED - self.headings_done() - (1 if typed else 0)
+            if short > 0:
+                return f"The residual swing needs deviations on {short} more heading(s) (at least eight, any headings)"
             return ""
         if page == "fit":
             try:

@@ -176,7 +176,7 @@ class LambdaFlow(SurveyFlow):
         assert self.card is not None
         fit = self.result()
         std = f" ± {fit.lambda_std:.4f}" if fit.lambda_std is not None else ""
-        number = len(self.log.cards(self.compass.id))  # type: ignore[arg-type]
+        number = len(self.log.cards(self.compass.id))
         note = (
             f"λ determined with the deflector on {self.headings_done()} headings: {fit.lam:.4f}{std} "
             f"(the seed's mean {fit.lambda_mean:.4f}); coefficients of card {number} of {self.card.issued.isoformat()}."

@@ -353,7 +353,7 @@ class UpdateFlow(SurveyFlow):
         assert self.card is not None
         record = self.update_record()
         valid_until = self.valid_until(record)
-        number = len(self.log.cards(self.compass.id))  # type: ignore[arg-type]
+        number = len(self.log.cards(self.compass.id))
         note = f"{record.describe()} Updated on one heading from card {number} of {self.card.issued.isoformat()}"
         if record.extends_validity:
             note += "; validity extended."

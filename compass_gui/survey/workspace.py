@@ -29,8 +29,10 @@ from compass_gui.core.record_json import (
     survey_to_document,
 )
 from compass_gui.core.records import (
+    COMPASS_POSITIONS,
     Card,
     Compass,
+    CompassPosition,
     IssuedCard,
     Survey,
     SurveyRecord,
@@ -163,6 +165,13 @@ FLOWS: dict[str, type[SurveyFlow]] = {
 T = TypeVar("T", int, float, str)
 
 
+def _position(text: str) -> CompassPosition:
+    """A compass position as the dialog gives it (InputError for anything else)."""
+    if text not in COMPASS_POSITIONS:
+        raise InputError("compass position", f"must be one of {', '.join(COMPASS_POSITIONS)}")
+    return text  # narrowed by the check above
+
+
 def open_workspace(folder: Path | str, today: dt.date | None = None) -> Workspace:
     """Open the compass log in ``folder``; a new one gets the demonstration vessel.
 
@@ -258,7 +267,7 @@ class Workspace:
                 tuple(
                     CompassNode(c, tuple(self.log.cards(c.id)))
                     for c in self.log.compasses(vessel.id)
-                ),  # type: ignore[arg-type]
+                ),
             )
             for vessel in self.log.vessels()
         ]
@@ -305,10 +314,10 @@ class Workspace:
         """Every declared setting's value, by key."""
         return {setting.key: self.log.setting(setting) for setting in ALL_SETTINGS}
 
-    def vessel(self, vessel_id: int) -> Vessel:
+    def vessel(self, vessel_id: int | None) -> Vessel:
         return self.log.vessel(vessel_id)
 
-    def compass(self, compass_id: int) -> Compass:
+    def compass(self, compass_id: int | None) -> Compass:
         return self.log.compass(compass_id)
 
     def compasses(self, vessel_id: int) -> list[Compass]:
@@ -357,16 +366,16 @@ class Workspace:
         self, vessel_id: int, position: str, maker: str = "", model: str = "", serial: str = ""
     ) -> Compass:
         return self.log.add_compass(
-            Compass(vessel_id, position, maker.strip(), model.strip(), serial.strip())
-        )  # type: ignore[arg-type]
+            Compass(vessel_id, _position(position), maker.strip(), model.strip(), serial.strip())
+        )
 
     def update_compass(
         self, compass_id: int, position: str, maker: str = "", model: str = "", serial: str = ""
     ) -> Compass:
         old = self.log.compass(compass_id)
         return self.log.update_compass(
-            replace(old, position=position, maker=maker, model=model, serial=serial)
-        )  # type: ignore[arg-type]
+            replace(old, position=_position(position), maker=maker, model=model, serial=serial)
+        )
 
     def compass_records(self, compass_id: int) -> RecordCount:
         return self.log.compass_records(compass_id)
@@ -394,8 +403,8 @@ class Workspace:
         try:
             if isinstance(document, IssuedCard):
                 card = self.log.import_card(document)
-                compass = self.log.compass(card.compass_id)  # type: ignore[arg-type]
-                return ImportResult("card", self.log.vessel(compass.vessel_id), compass, card=card)  # type: ignore[arg-type]
+                compass = self.log.compass(card.compass_id)
+                return ImportResult("card", self.log.vessel(compass.vessel_id), compass, card=card)
             note = ""
             if document.survey.status == "open":
                 state, note = checked_state(document.survey.kind, document.survey.state)
@@ -405,10 +414,10 @@ class Workspace:
                     note = f"it cannot be resumed here, so it was imported as ended: {note}"
                 document = replace(document, survey=survey)
             survey = self.log.import_survey(document)
-            compass = self.log.compass(survey.compass_id)  # type: ignore[arg-type]
+            compass = self.log.compass(survey.compass_id)
             return ImportResult(
                 "survey", self.log.vessel(compass.vessel_id), compass, survey=survey, note=note
-            )  # type: ignore[arg-type]
+            )
         except CompassError as error:
             raise InputError(name, str(error)) from None
 

@@ -222,6 +222,6 @@ class AccuracyView(QWidget):
             analytic_at = update_errors(
                 self.simulated.compass_deg, self.errors(), coefficients=self._coefficients
             )
-            gap = float(np.max(np.abs(self.simulated.m_B_deg - analytic_at.m_B_deg)))
+            gap = self.simulated.largest_gap(analytic_at)
             text.append(self.tr("Monte Carlo agrees within {gap:.3f}°.").format(gap=gap))
         self.result.setText("\n".join(text))

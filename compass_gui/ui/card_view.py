@@ -68,7 +68,8 @@ class DeviationTableWidget(QTableWidget):
                 self.setItem(row, column, item)
 
     def column_texts(self, column: int) -> list[str]:
-        return [self.item(row, column).text() for row in range(self.rowCount())]
+        items = (self.item(row, column) for row in range(self.rowCount()))
+        return [item.text() if item is not None else "" for item in items]
 
 
 class CardView(QWidget):

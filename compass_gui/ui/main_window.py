@@ -137,10 +137,14 @@ class MainWindow(QMainWindow):
     # --- building -----------------------------------------------------------------------
 
     def _action(
-        self, text: str, slot: object, shortcut: QKeySequence | str | None = None, tip: str = ""
+        self,
+        text: str,
+        slot: object,
+        shortcut: QKeySequence | QKeySequence.StandardKey | str | None = None,
+        tip: str = "",
     ) -> QAction:
         action = QAction(text, self)
-        action.triggered.connect(slot)  # type: ignore[arg-type]
+        action.triggered.connect(slot)
         if shortcut is not None:
             action.setShortcut(QKeySequence(shortcut))
         if tip:
@@ -365,7 +369,7 @@ class MainWindow(QMainWindow):
         if dialog.exec():
             with self._not_saved():
                 vessel = self.workspace.add_vessel(*dialog.values())
-                self.refresh(NavigatorItem("vessel", vessel.id))  # type: ignore[arg-type]
+                self.refresh(NavigatorItem("vessel", vessel.key))
 
     def add_compass(self) -> None:
         if self.selected is None:
@@ -395,7 +399,7 @@ class MainWindow(QMainWindow):
                     self.refresh(item)
         elif item.kind == "compass" and item.compass_id is not None:
             compass = self.workspace.compass(item.compass_id)
-            dialog = CompassDialog(
+            compass_dialog = CompassDialog(
                 self,
                 position=compass.position,
                 maker=compass.maker,
@@ -403,9 +407,9 @@ class MainWindow(QMainWindow):
                 serial=compass.serial,
                 title=self.tr("Edit compass"),
             )
-            if dialog.exec():
+            if compass_dialog.exec():
                 with self._not_saved():
-                    self.workspace.update_compass(item.compass_id, *dialog.values())
+                    self.workspace.update_compass(item.compass_id, *compass_dialog.values())
                     self.refresh(item)
 
     def delete_selected(self) -> None:
@@ -485,14 +489,16 @@ class MainWindow(QMainWindow):
             self._not_imported(str(error))
             return False
         if result.card is not None:
-            self.refresh(NavigatorItem("card", result.vessel.id, result.compass.id, result.card.id))  # type: ignore[arg-type]
+            self.refresh(
+                NavigatorItem("card", result.vessel.key, result.compass.key, result.card.key)
+            )
             message = self.tr("Card of {date} added to {vessel}, {compass}.").format(
                 date=result.card.issued.isoformat(),
                 vessel=result.vessel.name,
                 compass=result.compass.label,
             )
         else:
-            self.refresh(NavigatorItem("compass", result.vessel.id, result.compass.id))  # type: ignore[arg-type]
+            self.refresh(NavigatorItem("compass", result.vessel.key, result.compass.key))
             message = self.tr("Survey added to {vessel}, {compass}.").format(
                 vessel=result.vessel.name, compass=result.compass.label
             )
@@ -511,7 +517,7 @@ class MainWindow(QMainWindow):
             return False
         if not path:
             suggested = str(
-                Path.home() / self.workspace.suggested_card_filename(self.context.card.id)
+                Path.home() / self.workspace.suggested_card_filename(self.context.card.key)
             )
             path, _ = QFileDialog.getSaveFileName(
                 self, self.tr("Export the card"), suggested, self.tr("Cards (*.json)")
@@ -532,10 +538,10 @@ class MainWindow(QMainWindow):
         if not path:
             suggested = str(
                 Path.home()
-                / self.workspace.suggested_card_filename(self.context.card.id).replace(
+                / self.workspace.suggested_card_filename(self.context.card.key).replace(
                     "card-", "survey-"
                 )
-            )  # type: ignore[arg-type]
+            )
             path, _ = QFileDialog.getSaveFileName(
                 self, self.tr("Export the survey"), suggested, self.tr("Surveys (*.json)")
             )
@@ -614,26 +620,27 @@ class MainWindow(QMainWindow):
         return wizard
 
     def _card_made(self, card: Card) -> None:
-        compass = self.workspace.compass(card.compass_id)  # type: ignore[arg-type]
-        self.refresh(NavigatorItem("card", compass.vessel_id, compass.id, card.id))  # type: ignore[arg-type]
+        compass = self.workspace.compass(card.compass_id)
+        vessel = self.workspace.vessel(compass.vessel_id)
+        self.refresh(NavigatorItem("card", vessel.key, compass.key, card.key))
         self.statusBar().showMessage(
             self.tr("New card issued on {date}.").format(date=card.issued.isoformat()), 10000
         )
 
     # --- printing --------------------------------------------------------------------------------
 
-    def _card_pages(self):  # type: ignore[no-untyped-def]
+    def _card_pages(self):
         assert self.context is not None and self.context.card.id is not None
         return self.printing.card_pages(
             self.workspace.card_document(self.context.card.id),  # read again and checked
             self.workspace.options().table_step_deg,
         )
 
-    def _report_pages(self):  # type: ignore[no-untyped-def]
+    def _report_pages(self):
         assert self.context is not None and self.context.card.survey_id is not None
         return self.printing.report_pages(
             self.workspace.survey_record(self.context.card.survey_id),
-            self.workspace.card_document(self.context.card.id),  # type: ignore[arg-type]
+            self.workspace.card_document(self.context.card.key),
             self.workspace.options().table_step_deg,
         )
 
@@ -669,7 +676,7 @@ class MainWindow(QMainWindow):
             return
         path = path or self._pdf_path(
             self.tr("Save the card as PDF"),
-            self.workspace.suggested_card_filename(self.context.card.id).replace(".json", ".pdf"),
+            self.workspace.suggested_card_filename(self.context.card.key).replace(".json", ".pdf"),
         )
         if path:
             with self._refused():
@@ -684,16 +691,16 @@ class MainWindow(QMainWindow):
         if self.context is None or self.context.card.survey_id is None:
             return
         suggested = (
-            self.workspace.suggested_card_filename(self.context.card.id)
+            self.workspace.suggested_card_filename(self.context.card.key)
             .replace("card-", "report-")
             .replace(".json", ".pdf")
-        )  # type: ignore[arg-type]
+        )
         path = path or self._pdf_path(self.tr("Save the survey report as PDF"), suggested)
         if path:
             with self._refused():
                 self.printing.save_pdf(self._report_pages(), path)
 
-    def _error_pages(self):  # type: ignore[no-untyped-def]
+    def _error_pages(self):
         view = self.accuracy_view
         title = self.tr("Accuracy of a single-heading update")
         if self.context is not None:

@@ -55,7 +55,7 @@ class Navigator(QTreeWidget):
             vessel = node.vessel
             title = vessel.name + (self.tr(" (demo)") if vessel.demo else "")
             vessel_item = QTreeWidgetItem([title])
-            vessel_item.setData(0, _ROLE, NavigatorItem("vessel", vessel.id))  # type: ignore[arg-type]
+            vessel_item.setData(0, _ROLE, NavigatorItem("vessel", vessel.key))
             vessel_item.setToolTip(
                 0,
                 plain_tooltip(  # the call sign is as typed: never HTML
@@ -73,7 +73,7 @@ class Navigator(QTreeWidget):
                     f" · {compass.serial}" if compass.serial else ""
                 )
                 compass_item = QTreeWidgetItem([label])
-                compass_item.setData(0, _ROLE, NavigatorItem("compass", vessel.id, compass.id))
+                compass_item.setData(0, _ROLE, NavigatorItem("compass", vessel.key, compass.key))
                 vessel_item.addChild(compass_item)
                 for number, card in reversed(list(enumerate(compass_node.cards, start=1))):
                     text = self.tr("Card {number} · {date} · {kind}").format(
@@ -81,14 +81,16 @@ class Navigator(QTreeWidget):
                     )
                     card_item = QTreeWidgetItem([text])
                     card_item.setData(
-                        0, _ROLE, NavigatorItem("card", vessel.id, compass.id, card.id)
+                        0, _ROLE, NavigatorItem("card", vessel.key, compass.key, card.key)
                     )
                     compass_item.addChild(card_item)
             vessel_item.setExpanded(True)
             for i in range(vessel_item.childCount()):
-                vessel_item.child(i).setExpanded(True)
+                child = vessel_item.child(i)
+                if child is not None:
+                    child.setExpanded(True)
         if select is not None:
-            target = self.find(select)
+            target = self.item_for(select)
         if target is None and self.topLevelItemCount():
             target = self.topLevelItem(0)
         self.blockSignals(False)
@@ -98,15 +100,17 @@ class Navigator(QTreeWidget):
             self.picked.emit(None)
 
     def items(self) -> list[tuple[QTreeWidgetItem, NavigatorItem]]:
-        found = []
+        found: list[tuple[QTreeWidgetItem, NavigatorItem]] = []
         stack = [self.topLevelItem(i) for i in range(self.topLevelItemCount())]
         while stack:
             item = stack.pop(0)
+            if item is None:
+                continue
             found.append((item, item.data(0, _ROLE)))
             stack[0:0] = [item.child(i) for i in range(item.childCount())]
         return found
 
-    def find(self, wanted: NavigatorItem) -> QTreeWidgetItem | None:
+    def item_for(self, wanted: NavigatorItem) -> QTreeWidgetItem | None:
         for item, data in self.items():
             if data == wanted:
                 return item

@@ -65,7 +65,7 @@ class TaskRunner(QObject):
         self,
         label: str,
         work: Work,
-        on_done: Callable[[Any], None],
+        on_done: Callable[[Any], object],
         on_failed: Callable[[str], None] | None = None,
     ) -> None:
         signals = _Signals()

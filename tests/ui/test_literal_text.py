@@ -65,7 +65,7 @@ def test_navigator_and_vessel_dialogs_show_the_name_as_typed(
     window: MainWindow, qtbot: QtBot
 ) -> None:
     vessel_id, _ = _add_bold_vessel(window)
-    window.navigator.setCurrentItem(window.navigator.find(NavigatorItem("vessel", vessel_id)))
+    window.navigator.setCurrentItem(window.navigator.item_for(NavigatorItem("vessel", vessel_id)))
     item = window.navigator.currentItem()
     assert item.text(0) == NAME
     tooltip = item.toolTip(0)  # Qt renders a tooltip that looks like HTML: ours is escaped

@@ -23,7 +23,7 @@ from tests.ui.helpers import when_modal
 
 def _select(window: MainWindow, kind: str, index: int = 0) -> NavigatorItem:
     items = [data for _, data in window.navigator.items() if data.kind == kind]
-    window.navigator.setCurrentItem(window.navigator.find(items[index]))
+    window.navigator.setCurrentItem(window.navigator.item_for(items[index]))
     return items[index]
 
 

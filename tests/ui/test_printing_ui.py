@@ -31,7 +31,7 @@ def _text(path: Path) -> str:
 
 def _first_card(window: MainWindow) -> None:
     cards = [data for _, data in window.navigator.items() if data.kind == "card"]
-    window.navigator.setCurrentItem(window.navigator.find(cards[-1]))
+    window.navigator.setCurrentItem(window.navigator.item_for(cards[-1]))
 
 
 def test_save_card_and_report_as_pdf(window: MainWindow, qtbot: QtBot, tmp_path: Path) -> None:
@@ -144,11 +144,11 @@ def _preview(window: MainWindow, qtbot: QtBot, trigger, *, pages: int = 1) -> di
 
 def test_print_card_from_the_menu_twice(window: MainWindow, qtbot: QtBot) -> None:
     cards = _cards(window)
-    window.navigator.setCurrentItem(window.navigator.find(cards[-1]))
+    window.navigator.setCurrentItem(window.navigator.item_for(cards[-1]))
     first = _preview(window, qtbot, window.print_card_action.trigger)
     assert first["pages"] == 1
     # the application goes on: another card, and its preview too
-    window.navigator.setCurrentItem(window.navigator.find(cards[0]))
+    window.navigator.setCurrentItem(window.navigator.item_for(cards[0]))
     assert window.selected == cards[0]
     second = _preview(window, qtbot, window.print_card_action.trigger)
     assert second["pages"] == 1
@@ -157,7 +157,7 @@ def test_print_card_from_the_menu_twice(window: MainWindow, qtbot: QtBot) -> Non
 
 
 def test_print_the_survey_report_from_the_menu(window: MainWindow, qtbot: QtBot) -> None:
-    window.navigator.setCurrentItem(window.navigator.find(_cards(window)[-1]))
+    window.navigator.setCurrentItem(window.navigator.item_for(_cards(window)[-1]))
     assert window.print_report_action.isEnabled()
     report = _preview(window, qtbot, window.print_report_action.trigger, pages=2)
     assert report["pages"] > 1

@@ -285,7 +285,7 @@ def _airy_steps(qtbot: QtBot, page: QWidget, ship: Ship, steps: range) -> Ship:
         else:
             editor = page.b_editor if step.coefficient == "B" else page.c_editor
             editor.count.setValue(2)
-            _type(qtbot, editor.size, "10 cm")
+            _type(qtbot, editor.magnet_size, "10 cm")
             _type(qtbot, editor.position, f"tray {index + 2}")
             editor.red_end.setCurrentIndex(editor.red_end.findData(instruction.advice.strengthen))
         qtbot.mouseClick(page.done_button, Qt.MouseButton.LeftButton)

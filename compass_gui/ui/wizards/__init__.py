@@ -47,7 +47,7 @@ def open_wizard(
         box.setDefaultButton(resume)
         box.exec()
         if box.clickedButton() is resume:
-            flow = workspace.resume_flow(kind, survey.id)  # type: ignore[arg-type]
+            flow = workspace.resume_flow(kind, survey.key)
         elif box.clickedButton() is anew:
             workspace.abandon_survey(kind, survey)
         else:

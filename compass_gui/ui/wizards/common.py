@@ -264,7 +264,7 @@ class ObservationList(QTableWidget):
         self, observations: Sequence[LogObservation], row: Callable[[LogObservation], Sequence[str]]
     ) -> None:
         self.setRowCount(len(observations))
-        self.ids = [o.id for o in observations]  # type: ignore[misc]
+        self.ids = [o.key for o in observations]
         for index, observation in enumerate(observations):
             for column, text in enumerate(row(observation)):
                 self.setItem(index, column, QTableWidgetItem(text))
@@ -313,9 +313,9 @@ class FlowPage(QWizardPage):
         """Put the cursor in the page's first empty field, for the keyboard user."""
         edits = [e for e in self.findChildren(QLineEdit) if e.isVisibleTo(self) and e.isEnabled()]
         empty = [e for e in edits if not e.text()]
-        target = (empty or edits or [None])[0]
-        if target is not None:
-            target.setFocus(Qt.FocusReason.TabFocusReason)
+        candidates = empty or edits
+        if candidates:
+            candidates[0].setFocus(Qt.FocusReason.TabFocusReason)
 
     def isComplete(self) -> bool:  # noqa: N802 - Qt's name
         return not self.flow.problem(self.page_name)
@@ -502,7 +502,9 @@ class FlowWizard(QWizard):
                 QWizard.WizardButton.CancelButton,
             ]
         )
-        self.back_button.setAutoDefault(False)
+        back = self.back_button
+        if isinstance(back, QPushButton):
+            back.setAutoDefault(False)  # Enter never goes back
         self.back_button.clicked.connect(self.back)
         # every page shown moves the flow too, so that a resumed wizard opens where the user was
         self.currentIdChanged.connect(self._shown)

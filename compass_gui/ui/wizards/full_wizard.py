@@ -47,11 +47,19 @@ from compass_gui.ui.wizards.lambda_wizard import ReadingsPage
 
 __all__ = ["FullWizard", "MagnetSetEditor"]
 
+
+def _full(page: FlowPage) -> FullCompensationFlow:
+    """The flow of this wizard's pages, as its own kind."""
+    flow = page.flow
+    assert isinstance(flow, FullCompensationFlow)
+    return flow
+
+
 # marked for lupdate here, translated where shown
-_CORRECTOR = {
-    "B": QT_TRANSLATE_NOOP("FullWizard", "fore-and-aft magnets (B)"),
-    "C": QT_TRANSLATE_NOOP("FullWizard", "athwartship magnets (C)"),
-    "D": QT_TRANSLATE_NOOP("FullWizard", "spheres (D)"),
+_CORRECTOR: dict[str, str] = {
+    "B": str(QT_TRANSLATE_NOOP("FullWizard", "fore-and-aft magnets (B)")),
+    "C": str(QT_TRANSLATE_NOOP("FullWizard", "athwartship magnets (C)")),
+    "D": str(QT_TRANSLATE_NOOP("FullWizard", "spheres (D)")),
 }
 
 
@@ -71,8 +79,8 @@ class MagnetSetEditor(QWidget):
         self.count = QSpinBox()
         self.count.setRange(0, 20)
         self.count.setValue(magnets.count)
-        self.size = QLineEdit(magnets.size)
-        self.size.setPlaceholderText(self.tr("size, e.g. 10 cm"))
+        self.magnet_size = QLineEdit(magnets.size)  # not `size`: that is QWidget.size()
+        self.magnet_size.setPlaceholderText(self.tr("size, e.g. 10 cm"))
         self.position = QLineEdit(magnets.position)
         self.position.setPlaceholderText(self.tr("tray / distance below the card"))
         self.red_end = QComboBox()
@@ -80,13 +88,13 @@ class MagnetSetEditor(QWidget):
         for direction in directions:
             self.red_end.addItem(self.tr("red end {d}").format(d=direction), direction)
         self.red_end.setCurrentIndex(max(self.red_end.findData(magnets.red_end), 0))
-        for widget in (self.count, self.size, self.position, self.red_end):
+        for widget in (self.count, self.magnet_size, self.position, self.red_end):
             layout.addWidget(widget)
 
     def value(self) -> MagnetSet:
         return MagnetSet(
             self.count.value(),
-            self.size.text().strip(),
+            self.magnet_size.text().strip(),
             self.position.text().strip(),
             str(self.red_end.currentData()),
         )
@@ -217,7 +225,7 @@ class _Airy(FlowPage):
 
     def observe(self) -> None:
         try:
-            self.flow.observe_airy()  # type: ignore[attr-defined]
+            _full(self).observe_airy()
         except InputError as error:
             self.problem.setText(error.message)
             return
@@ -228,7 +236,7 @@ class _Airy(FlowPage):
         self.refresh()
 
     def confirm(self, adjusted: bool) -> None:
-        flow: FullCompensationFlow = self.flow  # type: ignore[assignment]
+        flow = _full(self)
         instruction = flow.pending_instruction()
         if instruction is None:
             return
@@ -244,14 +252,14 @@ class _Airy(FlowPage):
 
     def skip(self) -> None:
         try:
-            self.flow.skip_airy()  # type: ignore[attr-defined]
+            _full(self).skip_airy()
         except InputError as error:
             self.problem.setText(error.message)
             return
         self.refresh()
 
     def refresh(self) -> None:
-        flow: FullCompensationFlow = self.flow  # type: ignore[assignment]
+        flow = _full(self)
         step = flow.airy_step()
         pending = flow.pending_instruction()
         if step is None:
@@ -380,7 +388,7 @@ class _Fit(FlowPage):
         self.finish_layout()
 
     def initializePage(self) -> None:  # noqa: N802 - Qt's name
-        flow: FullCompensationFlow = self.flow  # type: ignore[assignment]
+        flow = _full(self)
         try:
             fit = flow.fit()
         except CompassError as error:
@@ -461,7 +469,7 @@ class _Correctors(FlowPage):
         self.finish_layout()
 
     def initializePage(self) -> None:  # noqa: N802 - Qt's name
-        flow: FullCompensationFlow = self.flow  # type: ignore[assignment]
+        flow = _full(self)
         while self.form.rowCount():
             self.form.removeRow(0)
         correctors = flow.correctors()
@@ -482,7 +490,7 @@ class _Correctors(FlowPage):
         super().initializePage()
 
     def validatePage(self) -> bool:  # noqa: N802 - Qt's name
-        flow: FullCompensationFlow = self.flow  # type: ignore[assignment]
+        flow = _full(self)
         if self.b_editor is not None:
             flow.set_correctors(
                 Correctors(

@@ -30,6 +30,13 @@ from compass_gui.ui.wizards.common import (
 __all__ = ["LambdaWizard", "ReadingsPage"]
 
 
+def _lambda(page: FlowPage) -> LambdaFlow:
+    """The flow of this wizard's pages, as its own kind."""
+    flow = page.flow
+    assert isinstance(flow, LambdaFlow)
+    return flow
+
+
 class _Start(FlowPage):
     def __init__(self, flow: LambdaFlow) -> None:
         super().__init__(
@@ -95,7 +102,7 @@ class ReadingsPage(FlowPage):
 
     def add(self) -> None:
         try:
-            self.flow.add_shore()  # type: ignore[attr-defined]
+            self.flow.add_shore()
         except InputError as error:
             self.problem.setText(error.message)
             return
@@ -188,7 +195,7 @@ class _Result(FlowPage):
         self.finish_layout()
 
     def initializePage(self) -> None:  # noqa: N802 - Qt's name
-        flow: LambdaFlow = self.flow  # type: ignore[assignment]
+        flow = _lambda(self)
         colours = self.palettes.colours
         self.plot.setBackground(colours.plot_background)
         style_axes(self.plot.getPlotItem(), colours)

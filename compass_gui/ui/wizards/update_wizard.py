@@ -26,6 +26,13 @@ from compass_gui.ui.wizards.common import EntryEditor, FinishPage, FlowPage, Flo
 __all__ = ["UpdateWizard"]
 
 
+def _update(page: FlowPage) -> UpdateFlow:
+    """The flow of this wizard's pages, as its own kind."""
+    flow = page.flow
+    assert isinstance(flow, UpdateFlow)
+    return flow
+
+
 def advice_text(page: QWidget, item: Advice) -> str:
     """A corrector's move in plain words (translated)."""
     amount = f"{abs(item.change_deg):.1f}°"
@@ -170,7 +177,7 @@ class _Observation(FlowPage):
         self.refresh()
 
     def refresh(self) -> None:
-        self.editor.show_check(self.flow.check_observation())  # type: ignore[attr-defined]
+        self.editor.show_check(_update(self).check_observation())
         super().refresh()
 
 
@@ -199,7 +206,7 @@ class _Result(FlowPage):
         self.finish_layout()
 
     def initializePage(self) -> None:  # noqa: N802 - Qt's name
-        flow: UpdateFlow = self.flow  # type: ignore[assignment]
+        flow = _update(self)
         try:
             result = flow.result()
         except CompassError as error:
@@ -289,19 +296,19 @@ class _Adjust(FlowPage):
         self.refresh()
 
     def initializePage(self) -> None:  # noqa: N802 - Qt's name
-        flow: UpdateFlow = self.flow  # type: ignore[assignment]
+        flow = _update(self)
         b, c = flow.advice()
         self.b.setText(advice_text(self, b))
         self.c.setText(advice_text(self, c))
         deviation, reading = flow.expected_after_adjustment()
-        compass = flow.observations("update")[-1].compass_deg
+        compass = flow.update_observation().compass_deg
         self.expected.setText(
             self.tr(
                 "When done, on compass heading {heading} the deviation is the card's {deviation} and the deflector reads about {reading:.1f}."
             ).format(
                 heading=format_heading(compass, 1),
                 deviation=format_deviation(deviation),
-                reading=reading,  # type: ignore[arg-type]
+                reading=reading,
             )
         )
         self.moved.setChecked(flow.field("adjusted") == "yes")
@@ -332,7 +339,7 @@ class _Check(FlowPage):
         self.refresh()
 
     def refresh(self) -> None:
-        flow: UpdateFlow = self.flow  # type: ignore[assignment]
+        flow = _update(self)
         check = flow.check_check()
         self.editor.show_check(check, show_problem=flow.check_typed())
         if check.ok and check.deviation_deg is not None and check.compass_deg is not None:
@@ -360,7 +367,7 @@ class _Finish(FinishPage):
 
     def summary_text(self) -> str:
         text = super().summary_text()
-        if self.flow.check_confirms() is False:  # type: ignore[attr-defined]
+        if _update(self).check_confirms() is False:
             text += "<br>" + self.tr("<b>The check does not confirm the card: swing the ship.</b>")
         return text
 
