@@ -1,8 +1,26 @@
 """Timings of the calculation core and of compass-cli's cold start.
 
 Run by hand (not part of the tests):  uv run python benchmarks/bench_core.py
-Each figure is the best of several repeats of a timed loop (timeit), so it
-shows what the code costs, not what else the machine was doing.
+Each in-process figure is the best of several repeats of a timed loop
+(timeit), so it shows what the code costs, not what else the machine was doing.
+
+The Monte Carlo from the command line is measured as whole processes against
+a baseline measured in the same run, alternately, and the medians of
+``PROCESS_RUNS`` runs of each are compared:
+
+* ``compass-cli errors resources/examples/errors.json --step 15
+  --monte-carlo 1000000 --seed 1`` (24 headings, 10⁶ trials);
+* the baseline (:data:`BASELINE`): a fresh ``python`` that imports numpy,
+  draws the same 4 × 10⁶ normal variates from the same generator in the same
+  chunks of 250,000 trials, and does one multiply-add per trial per heading
+  (y = a_k·x + b, elementwise into a reused buffer, 24 times per chunk: ufuncs,
+  not a BLAS dot, whose thread pool on a busy 2-core machine made the
+  baseline slower than it need be) — the least numpy work a Monte Carlo of
+  10⁶ trials on 24 headings needs. It computes nothing useful, imports nothing
+  of ours, parses nothing and prints nothing.
+
+The target is a ratio (median CLI / median baseline) ≤ 2.5.
+``uv run python benchmarks/bench_core.py monte-carlo`` runs only that comparison.
 """
 
 from __future__ import annotations
@@ -11,6 +29,7 @@ import json
 import os
 import platform
 import shutil
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -31,7 +50,25 @@ from compass_gui.core import (
     single_heading_update,
 )
 
-TARGETS = {"table": 1e-3, "fit": 2e-3, "monte carlo": 1.0, "cli": 0.3}
+TARGETS = {"table": 1e-3, "fit": 2e-3, "monte carlo": 1.0, "cli": 0.3, "mc ratio": 2.5}
+PROCESS_RUNS = 7
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+BASELINE = """
+import numpy as np
+trials, headings, chunk = 1_000_000, 24, 250_000
+rng = np.random.default_rng(1)
+weights = np.linspace(-1.0, 1.0, headings)
+buffer = np.empty(chunk)
+done = 0
+while done < trials:
+    count = min(chunk, trials - done)
+    noise = rng.standard_normal((4, count))
+    out = buffer[:count]
+    for k in range(headings):  # y = a·x + b: one multiply-add per trial per heading
+        np.multiply(noise[0], weights[k], out=out)
+        out += noise[1]
+    done += count
+"""
 
 
 def best(function: Callable[[], object], repeat: int = 7, number: int | None = None) -> float:
@@ -120,13 +157,45 @@ def main() -> None:
         ),
     )
     cli_cold_start()
+    cli_monte_carlo()
+
+
+def _wall(command: list[str]) -> float:
+    begin = time.perf_counter()
+    subprocess.run(command, check=True, capture_output=True, cwd=ROOT)
+    return time.perf_counter() - begin
+
+
+def cli_monte_carlo() -> None:
+    """`compass-cli errors … --monte-carlo 1000000` against the baseline, whole processes."""
+    script = _cli_script()
+    example = os.path.join(ROOT, "resources", "examples", "errors.json")
+    cli = [script, "errors", example, "--step", "15", "--monte-carlo", "1000000", "--seed", "1"]
+    baseline = [sys.executable, "-c", BASELINE]
+    _wall(baseline), _wall(cli)  # warm the file cache
+    ours, theirs = [], []
+    for _ in range(PROCESS_RUNS):
+        theirs.append(_wall(baseline))
+        ours.append(_wall(cli))
+    mine, base = statistics.median(ours), statistics.median(theirs)
+    ratio = mine / base
+    print(
+        f"compass-cli errors, 24 headings × 10⁶ trials (process): median of {PROCESS_RUNS} "
+        f"{mine * 1e3:.0f} ms; baseline (numpy, same draws, one multiply-add per trial per "
+        f"heading) {base * 1e3:.0f} ms; ratio {ratio:.2f}   target ≤ {TARGETS['mc ratio']:g}: "
+        f"{'met' if ratio <= TARGETS['mc ratio'] else 'MISSED'}"
+    )
+
+
+def _cli_script() -> str:
+    return shutil.which("compass-cli") or os.path.join(
+        os.path.dirname(sys.executable), "compass-cli"
+    )
 
 
 def cli_cold_start() -> None:
     """Wall time of `compass-cli table card.json` in a fresh process, best of 10."""
-    script = shutil.which("compass-cli") or os.path.join(
-        os.path.dirname(sys.executable), "compass-cli"
-    )
+    script = _cli_script()
     with tempfile.TemporaryDirectory() as folder:
         path = os.path.join(folder, "card.json")
         with open(path, "w", encoding="utf-8") as handle:
@@ -146,4 +215,7 @@ def cli_cold_start() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    if sys.argv[1:] == ["monte-carlo"]:  # only the process comparison
+        cli_monte_carlo()
+    else:
+        main()

@@ -2,18 +2,28 @@
 
 Run by hand:  uv run python benchmarks/bench_report.py
 "Warm" is the best of five renders in one process (matplotlib already
-imported); "cold" is `compass-cli card` in a fresh process, import included.
+imported). "Cold" is `compass-cli card resources/examples/card.json -o …` in a
+fresh process, imports included, against a baseline measured in the same run:
+a fresh `python -c "import matplotlib.pyplot"` — what any program that draws
+with matplotlib pays before it draws anything. The two are run alternately,
+``COLD_RUNS`` times each, and the medians compared; the target is a ratio ≤ 1.5.
+``uv run python benchmarks/bench_report.py cold`` runs only that comparison.
 """
 
 from __future__ import annotations
 
 import json
 import os
+import statistics
 import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
+
+COLD_RUNS = 9
+COLD_TARGET = 1.5
+ROOT = Path(__file__).resolve().parent.parent
 
 
 def main() -> None:
@@ -57,16 +67,39 @@ def main() -> None:
 
         source = Path(folder) / "card.json"
         source.write_text(json.dumps(card_json), encoding="utf-8")
-        script = os.path.join(os.path.dirname(sys.executable), "compass-cli")
-        times = []
-        for _ in range(3):
-            begin = time.perf_counter()
-            subprocess.run(
-                [script, "card", str(source), "-o", str(target)], check=True, capture_output=True
-            )
-            times.append(time.perf_counter() - begin)
-        print(f"compass-cli card, cold (process, import included): best of 3 {min(times):.2f} s")
+        cold(source, "the demonstration card")
+    cold(ROOT / "resources" / "examples" / "card.json", "resources/examples/card.json")
+
+
+def _wall(command: list[str]) -> float:
+    begin = time.perf_counter()
+    subprocess.run(command, check=True, capture_output=True, cwd=ROOT)
+    return time.perf_counter() - begin
+
+
+def cold(source: Path, name: str) -> float:
+    """Median cold `compass-cli card` over median cold `import matplotlib.pyplot`, same run."""
+    script = os.path.join(os.path.dirname(sys.executable), "compass-cli")
+    with tempfile.TemporaryDirectory() as folder:
+        card = [script, "card", str(source), "-o", str(Path(folder) / "card.pdf")]
+        baseline = [sys.executable, "-c", "import matplotlib.pyplot"]
+        _wall(baseline), _wall(card)  # the file cache warm for both
+        ours, theirs = [], []
+        for _ in range(COLD_RUNS):
+            theirs.append(_wall(baseline))
+            ours.append(_wall(card))
+    mine, base = statistics.median(ours), statistics.median(theirs)
+    ratio = mine / base
+    print(
+        f"compass-cli card {name}, cold (process): median of {COLD_RUNS} {mine:.3f} s; "
+        f'python -c "import matplotlib.pyplot" {base:.3f} s; ratio {ratio:.2f}   '
+        f"target ≤ {COLD_TARGET:g}: {'met' if ratio <= COLD_TARGET else 'MISSED'}"
+    )
+    return ratio
 
 
 if __name__ == "__main__":
-    main()
+    if sys.argv[1:] == ["cold"]:
+        cold(ROOT / "resources" / "examples" / "card.json", "resources/examples/card.json")
+    else:
+        main()

@@ -3,7 +3,9 @@
 ``compass-gui [--data-dir PATH] [--check]``. With ``--check`` the full
 application starts on its data folder, and as soon as the main window has
 been shown and painted it prints the start-up time and exits 0 (non-zero
-with the reason if anything failed).
+with the reason if anything failed). With ``COMPASS_GUI_CHECK_PLOTS=1`` in
+the environment it also says whether pyqtgraph had been imported at the first
+paint, and exits only once the plots (built after the first paint) exist.
 """
 
 from __future__ import annotations
@@ -23,6 +25,8 @@ if TYPE_CHECKING:
     from compass_gui.ui.main_window import MainWindow
 
 APP_NAME = "compass-gui"
+# with --check: say whether pyqtgraph was imported at the first paint, wait for the plots
+CHECK_PLOTS = "COMPASS_GUI_CHECK_PLOTS"
 ORGANISATION = "compass_gui"
 
 
@@ -94,16 +98,37 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 1
 
     if args.check:
+        plots = bool(os.environ.get(CHECK_PLOTS))
 
         class PaintWatch(QObject):
             def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802 - Qt's name
                 if event.type() == QEvent.Type.Paint and not getattr(self, "seen", False):
                     self.seen = True
+                    if plots:
+                        loaded = "pyqtgraph" in sys.modules
+                        print(f"{APP_NAME}: pyqtgraph at the first paint: {loaded}")
                     QTimer.singleShot(0, finish)
                 return False
 
         def finish() -> None:
             print(f"{APP_NAME}: main window painted in {_process_age():.2f} s")
+            if plots:
+                wait_for_plots()
+                return
+            window.close()
+            app.quit()
+
+        def wait_for_plots() -> None:
+            from compass_gui.ui.lazy_plot import LazyPlot
+
+            if not all(slot.built for slot in window.findChildren(LazyPlot)):
+                QTimer.singleShot(10, wait_for_plots)
+                return
+            _, curve = window.card_view.plot_widget().curve.getData()
+            print(
+                f"{APP_NAME}: plots built in {_process_age():.2f} s;"
+                f" card curve of {0 if curve is None else len(curve)} points"
+            )
             window.close()
             app.quit()
 

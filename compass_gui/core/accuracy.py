@@ -32,7 +32,10 @@ __all__ = [
     "update_errors",
 ]
 
-_CHUNK = 250_000
+_CHUNK = 250_000  # trials drawn at a time (the order of the draws: a seed gives the same result)
+_BLOCK = 4096  # trials worked through at a time, so that the temporaries stay in the L2 cache
+_BLOCK_CELLS = 65_536  # at most this many misses (headings × 2 × trials) in one block …
+_MIN_BLOCK = 256  # … but never fewer trials than this
 
 
 @dataclass(frozen=True)
@@ -157,7 +160,16 @@ def monte_carlo_update_errors(
     then δ, H_k, H and λ are perturbed by their errors. The result is the RMS
     error of the recovered B and C. The same draws serve every heading
     (common random numbers), so the curve is smooth and cheap. ``progress``,
-    if given, is called with the fraction done after each block of trials.
+    if given, is called with the fraction done after each chunk of trials.
+
+    How it is computed: the draws are made in chunks of 250,000 trials (four
+    rows: δ, H_k, H, λ), as they always were, so a seed gives the same m_B, m_C.
+    Each chunk is then worked through in cache-sized blocks of trials. On
+    heading KK with the true deviation t, eq. (8)'s B and C are linear in
+    cos d, sin d (d the deviation's error; sin(t+d) = sin t cos d + cos t sin d,
+    and the same for 2KK+t+d) and in the observed force ratio, so sin d and cos d
+    are taken once per block for all headings, and every trial's miss of B
+    and C on every heading is one small matrix product (headings × 4 by 4 × trials).
     """
     if isinstance(trials, bool) or not isinstance(trials, int) or trials < 2:
         raise InputError(
@@ -166,38 +178,69 @@ def monte_carlo_update_errors(
     rng = rng if rng is not None else np.random.default_rng()
     card = coefficients if coefficients is not None else ExactCoefficients()
     compass = np.atleast_1d(np.asarray(compass_deg, dtype=float))
-    true_delta, true_h = DeviationModel(card).deviation_by_compass(compass)
-    true_delta = np.radians(true_delta)
+    weights = _miss_weights(compass, card)
+    rows = weights.shape[0]
+    block = max(_MIN_BLOCK, min(_BLOCK, _BLOCK_CELLS // rows))
     m_delta = math.radians(errors.deviation_deg)
-    sum_b = np.zeros(compass.size)
-    sum_c = np.zeros(compass.size)
+    sums = np.zeros(rows)
+    basis = np.empty((4, block))  # cos d, sin d, the observed H_k/(λH) relative to the true, 1
     done = 0
     while done < trials:
         count = min(_CHUNK, trials - done)
         noise = rng.standard_normal((4, count))
-        d_delta = m_delta * noise[0]
-        # H_k/(λH) as the observer computes it: λh(1+ε)/((1+ε')·(1+ε'')); λ cancels
-        relative = (1.0 + errors.force_rel * noise[1]) / (
-            (1.0 + errors.shore_rel * noise[2]) * (1.0 + errors.lambda_rel * noise[3])
-        )
-        for k in range(compass.size):
-            kk = math.radians(compass[k])
-            delta = true_delta[k] + d_delta
-            q = true_h[k] * relative
-            sd, cd = np.sin(delta), np.cos(delta)
-            s2k, c2k = math.sin(2 * kk), math.cos(2 * kk)
-            s2 = s2k * cd + c2k * sd  # sin(2KK + δ)
-            c2 = c2k * cd - s2k * sd  # cos(2KK + δ)
-            delta1 = sd - card.A * cd - card.D * s2 - card.E * c2
-            delta2 = q - cd - card.A * sd - card.D * c2 + card.E * s2
-            sk, ck = math.sin(kk), math.cos(kk)
-            miss_b = delta1 * sk + delta2 * ck - card.B
-            miss_c = delta1 * ck - delta2 * sk - card.C
-            sum_b[k] += float(miss_b @ miss_b)
-            sum_c[k] += float(miss_c @ miss_c)
+        for start in range(0, count, block):
+            stop = min(start + block, count)
+            x = basis[:, : stop - start]
+            x[3] = 1.0
+            np.multiply(noise[0, start:stop], m_delta, out=x[2])  # d, for a moment
+            np.cos(x[2], out=x[0])
+            np.sin(x[2], out=x[1])
+            # H_k/(λH) as the observer computes it: λh(1+ε)/((1+ε')·(1+ε'')); λ cancels
+            below = 1.0 + errors.shore_rel * noise[2, start:stop]
+            below *= 1.0 + errors.lambda_rel * noise[3, start:stop]
+            np.multiply(noise[1, start:stop], errors.force_rel, out=x[2])
+            x[2] += 1.0
+            x[2] /= below
+            miss = weights @ x  # the miss of B (first half of the rows) and C, every trial
+            sums += np.einsum("ij,ij->i", miss, miss)
         done += count
         if progress is not None:
             progress(done / trials)
-    return UpdateErrors(
-        compass, np.sqrt(sum_b / trials) * DEG_PER_RAD, np.sqrt(sum_c / trials) * DEG_PER_RAD
+    m_b, m_c = np.split(np.sqrt(sums / trials) * DEG_PER_RAD, 2)
+    return UpdateErrors(compass, m_b, m_c)
+
+
+def _miss_weights(compass: np.ndarray, card: ExactCoefficients) -> np.ndarray:
+    """The miss of eq. (8)'s B and C as weights on (cos d, sin d, ρ', 1), one row per heading.
+
+    On compass heading KK the ship's true deviation is t and its force ratio h;
+    with the observed deviation δ = t + d and the observed ratio q = hρ'::
+
+        Δ₁ = sin δ − A cos δ − D sin(2KK+δ) − E cos(2KK+δ)
+        Δ₂ = q − cos δ − A sin δ − D cos(2KK+δ) + E sin(2KK+δ)
+        B' − B = Δ₁ sin KK + Δ₂ cos KK − B,   C' − C = Δ₁ cos KK − Δ₂ sin KK − C
+
+    and sin(t+d), cos(t+d), sin(2KK+t+d), cos(2KK+t+d) are linear in cos d, sin d.
+    Returns the B rows for every heading, then the C rows.
+    """
+    true_delta, true_h = DeviationModel(card).deviation_by_compass(compass)
+    t = np.radians(true_delta)
+    kk = np.radians(compass)
+    st, ct = np.sin(t), np.cos(t)
+    sp, cp = np.sin(2.0 * kk + t), np.cos(2.0 * kk + t)
+    a, d, e = card.A, card.D, card.E
+    # Δ₁ = u₁ cos d + v₁ sin d;  Δ₂ = h ρ' + u₂ cos d + v₂ sin d
+    u1 = st - a * ct - d * sp - e * cp
+    v1 = ct + a * st - d * cp + e * sp
+    u2 = -ct - a * st - d * cp + e * sp
+    v2 = st - a * ct + d * sp + e * cp
+    sk, ck = np.sin(kk), np.cos(kk)
+    n = compass.size
+    weights = np.empty((2 * n, 4))
+    weights[:n] = np.column_stack(
+        [u1 * sk + u2 * ck, v1 * sk + v2 * ck, true_h * ck, np.full(n, -card.B)]
     )
+    weights[n:] = np.column_stack(
+        [u1 * ck - u2 * sk, v1 * ck - v2 * sk, -true_h * sk, np.full(n, -card.C)]
+    )
+    return weights

@@ -2,20 +2,27 @@
 
 from __future__ import annotations
 
+import importlib.util
 import io
-import os
-import tempfile
+import sys
+import threading
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
 import matplotlib
+from matplotlib.artist import Artist
 from matplotlib.axes import Axes
-from matplotlib.backends.backend_pdf import PdfPages
+from matplotlib.backend_bases import RendererBase
+from matplotlib.colors import to_rgba
 from matplotlib.figure import Figure
+from matplotlib.font_manager import FontProperties
 from matplotlib.lines import Line2D
 from matplotlib.patches import Rectangle
+from matplotlib.text import Text
+
+from compass_gui.atomic_files import write_atomically
 
 __all__ = ["PAPER_MM", "Page", "figures_to_svg", "print_style", "write_pdf"]
 
@@ -44,6 +51,84 @@ def print_style() -> Iterator[None]:
         yield
 
 
+_Item = tuple[float, float, str, FontProperties, tuple[float, float, float, float], str]
+
+
+class _Texts(Artist):
+    """A page's one-line texts as one artist: in a PDF, drawn as one ``Text`` each would be.
+
+    A ``Text`` measures itself every time it is drawn — the font's height
+    metrics and the extents of its line, whatever its alignment — and a card
+    has nearly 300 of them. Written to a PDF, a text anchored on its baseline
+    at its left end is handed to the renderer as it is, and a centred or
+    right-aligned one is first moved by its width as the renderer measures it
+    (once per string and font), which is what ``Text`` does: the strings,
+    fonts, sizes, colours and positions in the PDF are the same. Any other
+    renderer (the SVG of the print preview) gets real ``Text`` objects, made
+    once, so it can anchor the texts itself.
+    """
+
+    zorder = 3  # where matplotlib draws a figure's texts: above its lines and boxes
+
+    def __init__(self) -> None:
+        super().__init__()
+        self._items: list[_Item] = []
+        self._texts: list[Text] | None = None
+
+    def add(self, x: float, y: float, text: str, font: FontProperties, color: Any, ha: str) -> None:
+        """``text`` with its baseline at (x, y) in figure coordinates; ``ha`` left, center, right."""
+        if ha not in ("left", "center", "right"):
+            raise ValueError(f"ha must be left, center or right, not {ha!r}")
+        self._items.append((x, y, text, font, to_rgba(color), ha))
+        self._texts = None
+        self.stale = True
+
+    def draw(self, renderer: RendererBase) -> None:
+        if not self.get_visible() or not self._items:
+            return
+        if not _is_pdf(renderer):
+            for artist in self._as_texts():
+                artist.draw(renderer)
+            return
+        renderer.open_group("texts", self.get_gid())
+        anchors = self.get_transform().transform([(item[0], item[1]) for item in self._items])
+        widths: dict[tuple[str, FontProperties], float] = {}
+        gc = renderer.new_gc()
+        for (px, py), (_, _, text, font, color, ha) in zip(anchors, self._items, strict=True):
+            if not text:
+                continue  # as Text: nothing drawn
+            if ha != "left":
+                width = widths.get((text, font))
+                if width is None:
+                    width, _, _ = renderer.get_text_width_height_descent(text, font, ismath=False)
+                    widths[(text, font)] = width
+                px -= width / 2 if ha == "center" else width
+            gc.set_foreground(color, isRGBA=True)
+            renderer.draw_text(gc, px, py, text, font, 0.0, ismath=False)
+        gc.restore()
+        renderer.close_group("texts")
+
+    def _as_texts(self) -> list[Text]:
+        if self._texts is None:
+            self._texts = []
+            figure = self.get_figure(root=False)
+            for x, y, text, font, color, ha in self._items:
+                item = Text(x, y, text, color=color, fontproperties=font, ha=ha, va="baseline")
+                item.set_parse_math(False)
+                if figure is not None:
+                    item.set_figure(figure)
+                item.set_transform(self.get_transform())
+                self._texts.append(item)
+        return self._texts
+
+
+def _is_pdf(renderer: RendererBase) -> bool:
+    """Whether ``renderer`` writes a PDF (matplotlib's wraps it in a MixedModeRenderer)."""
+    pdf = sys.modules.get("matplotlib.backends.backend_pdf")
+    inner = getattr(renderer, "_renderer", renderer)
+    return pdf is not None and isinstance(inner, pdf.RendererPdf)  # y upwards: no flip needed
+
+
 class Page:
     """One sheet: ``text``, ``line``, ``box``, ``axes`` at (x, y) mm from the top left."""
 
@@ -54,6 +139,9 @@ class Page:
         self.width, self.height = PAPER_MM[paper]
         self.figure = Figure(figsize=(self.width / MM_PER_INCH, self.height / MM_PER_INCH))
         self.figure.patch.set_facecolor("white")
+        self._texts = _Texts()
+        self.figure.add_artist(self._texts)
+        self._fonts: dict[tuple[float, str, tuple[str, ...]], FontProperties] = {}
 
     def _xy(self, x: float, y: float) -> tuple[float, float]:
         return x / self.width, 1.0 - y / self.height
@@ -70,12 +158,35 @@ class Page:
         va: str = "baseline",
         **style: Any,
     ) -> None:
-        """``text`` at (x, y) mm, printed literally (no mathtext)."""
+        """``text`` at (x, y) mm, printed literally (no mathtext).
+
+        One line on its baseline (the usual case) goes to the page's text layer;
+        anything else (several lines, another anchor, other styles) is a ``Text``.
+        """
         fx, fy = self._xy(x, y)
         # Names, notes and places come from files and users: "$", backslashes, "_", "^" are text,
         # never mathtext (which would render "MV $x$" as maths, or raise on a bad "$...$").
         style.setdefault("parse_math", False)
-        self.figure.text(fx, fy, text, fontsize=size, fontweight=weight, ha=ha, va=va, **style)
+        simple = (
+            va == "baseline"
+            and ha in ("left", "center", "right")
+            and isinstance(text, str)
+            and "\n" not in text
+            and style.get("parse_math") is False
+            and set(style) <= {"color", "parse_math"}
+        )
+        if simple:
+            color = style.get("color", matplotlib.rcParams["text.color"])
+            self._texts.add(fx, fy, text, self._font(size, weight), color, ha)
+        else:
+            self.figure.text(fx, fy, text, fontsize=size, fontweight=weight, ha=ha, va=va, **style)
+
+    def _font(self, size: float, weight: str) -> FontProperties:
+        """The font a ``Text`` of this size and weight would get here (family from the style)."""
+        key = (float(size), weight, tuple(matplotlib.rcParams["font.family"]))
+        if key not in self._fonts:
+            self._fonts[key] = FontProperties(size=size, weight=weight)
+        return self._fonts[key]
 
     def line(
         self, x0: float, y0: float, x1: float, y1: float, width: float = 0.5, **style: Any
@@ -114,21 +225,44 @@ class Page:
         return self.figure.add_axes((fx, fy, w / self.width, h / self.height))
 
 
+_DEFER_LOCK = threading.Lock()
+
+
+def _defer_font_subsetting() -> None:
+    """Let ``fontTools.subset`` load when first used, not when matplotlib's PDF backend is imported.
+
+    The backend imports it at the top (75–110 ms here, a tenth of a cold
+    ``compass-cli card``) but uses it only to subset TrueType (Type 42) fonts;
+    our PDFs embed Type 3 fonts, which it never touches. The standard
+    library's lazy loader puts the module in place unexecuted; the first
+    attribute anyone reads from it runs it, so a Type 42 PDF still works.
+    """
+    name = "fontTools.subset"
+    with _DEFER_LOCK:  # pages are written off the GUI thread
+        if name in sys.modules:
+            return
+        spec = importlib.util.find_spec(name)
+        if spec is None or spec.loader is None:
+            return  # not installed: let matplotlib say so as it would
+        loader = importlib.util.LazyLoader(spec.loader)
+        spec.loader = loader
+        module = importlib.util.module_from_spec(spec)
+        sys.modules[name] = module
+        loader.exec_module(module)
+        setattr(sys.modules["fontTools"], "subset", module)  # noqa: B010  # as the import system would
+
+
 def write_pdf(figures: Sequence[Figure], path: Path | str) -> None:
     """Write the pages to a PDF beside the target and move it into place: a failure leaves no half file."""
-    target = Path(path)
-    handle, temporary = tempfile.mkstemp(
-        prefix=f".{target.name}.", suffix=".tmp", dir=target.parent
-    )
-    os.close(handle)
-    try:
+    _defer_font_subsetting()
+    from matplotlib.backends.backend_pdf import PdfPages
+
+    def write(temporary: Path) -> None:
         with print_style(), PdfPages(temporary, metadata={"Creator": "compass_gui"}) as pdf:
             for figure in figures:
                 pdf.savefig(figure)
-        os.replace(temporary, target)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
+
+    write_atomically(path, write)
 
 
 def figures_to_svg(figures: Sequence[Figure]) -> list[bytes]:

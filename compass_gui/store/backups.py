@@ -132,13 +132,21 @@ def list_backups(folder: Path) -> list[BackupInfo]:
 
 
 def _new_name(folder: Path, now: dt.datetime) -> Path:
+    """A name that sorts after every backup taken in the same second.
+
+    Never a freed lower number: a backup replaced by an identical newer one
+    leaves a gap, and a name in it would sort the newest backup before older ones.
+    """
     stamp = now.astimezone(dt.UTC).strftime("%Y%m%d-%H%M%S")
     base = backup_folder(folder)
-    for n in range(1, 10000):
-        candidate = base / f"compass-log-{stamp}Z{'' if n == 1 else f'-{n}'}.sqlite3"
-        if not candidate.exists():
-            return candidate
-    raise FileExistsError(f"too many backups at {stamp} in {base}")
+    day, time = stamp.split("-")
+    taken = [
+        order[2]
+        for order in map(_order, _backup_files(folder))
+        if order and order[:2] == (day, time)
+    ]
+    n = max(taken, default=0) + 1
+    return base / f"compass-log-{stamp}Z{'' if n == 1 else f'-{n}'}.sqlite3"
 
 
 def write_backup(

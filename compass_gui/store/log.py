@@ -25,7 +25,7 @@ from collections.abc import Iterator, Sequence
 from contextlib import contextmanager, suppress
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import Any, NamedTuple, TypeVar
 
 from compass_gui.core.card_check import card_seal, check_card
 from compass_gui.core.coefficients import ExactCoefficients
@@ -33,6 +33,7 @@ from compass_gui.core.errors import CompassError
 from compass_gui.core.records import (
     CARD_KINDS,
     Card,
+    CardKind,
     Compass,
     Correctors,
     IssuedCard,
@@ -69,8 +70,10 @@ from compass_gui.store.schema import migrate
 __all__ = [
     "DATABASE_NAME",
     "LOCK_NAME",
+    "CardRow",
     "CompassLog",
     "HasRecordsError",
+    "LogOutline",
     "RecordCount",
     "RecordNotFoundError",
 ]
@@ -115,6 +118,50 @@ class RecordCount:
             if count:
                 parts.append(f"{count} {one if count == 1 else many}")
         return ", ".join(parts) if parts else "nothing recorded"
+
+
+class CardRow(NamedTuple):
+    """A card as the navigator lists it: read without its coefficients, records or seal.
+
+    Nothing here is checked (that is done when the card itself is read to be
+    shown): a card the log cannot read whole is listed all the same, with the
+    date and kind :meth:`CompassLog.card` would give it. (A named tuple: there
+    are thousands of them, made and compared at every refresh.)
+    """
+
+    id: int
+    compass_id: int
+    issued: dt.date
+    kind: CardKind
+    number: int  # its place among its compass's cards, by date of issue then entry, from 1
+
+    @property
+    def key(self) -> int:
+        return self.id
+
+
+@dataclass(frozen=True)
+class LogOutline:
+    """Every vessel, compass and card of the log, in the navigator's order, read in three queries."""
+
+    vessels: tuple[Vessel, ...]  # by name, the demonstration last
+    compasses: tuple[Compass, ...]  # by vessel; on each, standard, steering, spare
+    cards: tuple[CardRow, ...]  # by compass; on each, oldest first
+
+
+# what a card whose date of issue cannot be read is listed with (as CompassLog._card gives it)
+_NO_DATE = dt.date(1900, 1, 1)
+_KINDS: frozenset[str] = frozenset(CARD_KINDS)
+_COMPASS_ORDER = (
+    "CASE position WHEN 'standard' THEN 0 WHEN 'steering' THEN 1 ELSE 2 END, serial, id"
+)
+
+
+def _issued(stored: Any) -> dt.date:
+    try:
+        return dt.date.fromisoformat(stored)
+    except (TypeError, ValueError):
+        return _NO_DATE
 
 
 def _close(one: float | None, other: float | None) -> bool:
@@ -356,11 +403,10 @@ class CompassLog:
 
     def compasses(self, vessel_id: int | None) -> list[Compass]:
         vessel_id = self._id(vessel_id, "vessel")
-        order = "CASE position WHEN 'standard' THEN 0 WHEN 'steering' THEN 1 ELSE 2 END, serial, id"
         return [
             self._compass(r)
             for r in self._all(
-                f"SELECT * FROM compass WHERE vessel_id = ? ORDER BY {order}", (vessel_id,)
+                f"SELECT * FROM compass WHERE vessel_id = ? ORDER BY {_COMPASS_ORDER}", (vessel_id,)
             )
         ]
 
@@ -494,6 +540,40 @@ class CompassLog:
             (compass_id,),
         )
         return self._card(rows[0]) if rows else None
+
+    def outline(self) -> LogOutline:
+        """Every vessel, compass and card as the navigator lists them: three SELECTs, nothing parsed.
+
+        The cards come as :class:`CardRow` (id, date, kind, number), in the
+        order and with the numbers :meth:`cards` and :meth:`issued_card` give
+        them, without reading their coefficients, tables or records.
+        """
+        vessels = tuple(
+            self._vessel(r)
+            for r in self._all("SELECT * FROM vessel ORDER BY demo, name COLLATE NOCASE, id")
+        )
+        compasses = tuple(
+            self._compass(r)
+            for r in self._all(f"SELECT * FROM compass ORDER BY vessel_id, {_COMPASS_ORDER}")
+        )
+        rows = self._db.execute(
+            "SELECT id, compass_id, issued, kind FROM card ORDER BY compass_id, issued, id"
+        ).fetchall()
+        cards: list[CardRow] = []
+        compass_id, number = None, 0
+        for card_id, card_compass, issued, kind in rows:
+            number = number + 1 if card_compass == compass_id else 1
+            compass_id = card_compass
+            cards.append(
+                CardRow(
+                    card_id,
+                    card_compass,
+                    _issued(issued),
+                    kind if kind in _KINDS else "imported",
+                    number,
+                )
+            )
+        return LogOutline(vessels, compasses, tuple(cards))
 
     def add_card(self, card: Card) -> Card:
         """Store a new card, checked and sealed with its tables; it supersedes the compass's current one, which stays."""

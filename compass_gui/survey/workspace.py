@@ -9,12 +9,11 @@ from __future__ import annotations
 
 import datetime as dt
 import json
-import os
-import tempfile
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, TypeVar
 
+from compass_gui.atomic_files import write_atomically
 from compass_gui.core.angles import format_deviation, format_heading
 from compass_gui.core.card_check import check_card
 from compass_gui.core.errors import CompassError, InputError
@@ -50,7 +49,7 @@ from compass_gui.core.settings import (
 )
 from compass_gui.store import HasRecordsError, RecordNotFoundError, StoreError
 from compass_gui.store.backups import BackupInfo
-from compass_gui.store.log import CompassLog, RecordCount
+from compass_gui.store.log import CardRow, CompassLog, RecordCount
 from compass_gui.store.recovery import RecoveryReport
 from compass_gui.survey.flow import FlowError, SurveyFlow
 from compass_gui.survey.full import FullCompensationFlow
@@ -60,6 +59,7 @@ from compass_gui.survey.update import UpdateFlow
 
 __all__ = [
     "BackupInfo",
+    "CardRow",
     "CompassNode",
     "DisplayOptions",
     "FLOWS",
@@ -84,8 +84,10 @@ _MAX_IMPORT_BYTES = 5_000_000
 
 @dataclass(frozen=True)
 class CompassNode:
+    """A compass in the navigator, with its cards as light rows (the cards are read when picked)."""
+
     compass: Compass
-    cards: tuple[Card, ...]  # oldest first
+    cards: tuple[CardRow, ...]  # oldest first
 
 
 @dataclass(frozen=True)
@@ -196,19 +198,9 @@ def open_workspace(folder: Path | str, today: dt.date | None = None) -> Workspac
 
 
 def write_json_atomically(path: Path, document: dict[str, Any]) -> None:
-    """Write JSON beside the target and move it into place: never a half file."""
-    path = Path(path)
+    """Write JSON beside the target and move it into place: never a half file (see atomic_files)."""
     text = json.dumps(document, indent=2, ensure_ascii=False) + "\n"
-    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(handle, "w", encoding="utf-8") as out:
-            out.write(text)
-            out.flush()
-            os.fsync(out.fileno())
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
+    write_atomically(path, lambda temporary: temporary.write_text(text, encoding="utf-8"))
 
 
 class Workspace:
@@ -261,15 +253,21 @@ class Workspace:
     # --- the navigator ---------------------------------------------------------------
 
     def tree(self) -> list[VesselNode]:
+        """Every vessel, compass and card, in the navigator's order, from one light read of the log.
+
+        No card is read whole or checked here: a damaged card is listed like
+        any other and refused when it is picked (:meth:`card_context`).
+        """
+        outline = self.log.outline()
+        cards: dict[int, list[CardRow]] = {}
+        for card in outline.cards:
+            cards.setdefault(card.compass_id, []).append(card)
+        compasses: dict[int, list[CompassNode]] = {}
+        for compass in outline.compasses:
+            node = CompassNode(compass, tuple(cards.get(compass.key, ())))
+            compasses.setdefault(compass.vessel_id or 0, []).append(node)
         return [
-            VesselNode(
-                vessel,
-                tuple(
-                    CompassNode(c, tuple(self.log.cards(c.id)))
-                    for c in self.log.compasses(vessel.id)
-                ),
-            )
-            for vessel in self.log.vessels()
+            VesselNode(vessel, tuple(compasses.get(vessel.key, ()))) for vessel in outline.vessels
         ]
 
     def card_context(self, card_id: int) -> IssuedCard:

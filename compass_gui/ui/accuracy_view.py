@@ -7,9 +7,9 @@ once; the Monte Carlo check runs off the GUI thread and is drawn over them.
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import TYPE_CHECKING, cast
 
 import numpy as np
-import pyqtgraph as pg
 from PySide6.QtCore import Qt, Signal
 from PySide6.QtWidgets import (
     QDoubleSpinBox,
@@ -31,14 +31,23 @@ from compass_gui.core.accuracy import (
 from compass_gui.core.angles import format_heading
 from compass_gui.core.coefficients import ExactCoefficients
 from compass_gui.core.records import IssuedCard
-from compass_gui.ui.palettes import Colours, PaletteManager
-from compass_gui.ui.plots import colour_legend, style_axes
+from compass_gui.ui.lazy_plot import LazyPlot
+from compass_gui.ui.palettes import PaletteManager
 from compass_gui.ui.tasks import TaskRunner
+
+if TYPE_CHECKING:
+    from compass_gui.ui.plots import ErrorPlot
 
 __all__ = ["AccuracyView"]
 
 HEADINGS = np.arange(0.0, 360.0, 5.0)
 MC_HEADINGS = np.arange(0.0, 360.0, 15.0)
+
+
+def _error_plot(palettes: PaletteManager) -> QWidget:
+    from compass_gui.ui.plots import ErrorPlot  # pyqtgraph: after the first paint
+
+    return ErrorPlot(palettes)
 
 
 class AccuracyView(QWidget):
@@ -101,32 +110,21 @@ class AccuracyView(QWidget):
         side_widget.setLayout(side)
         side_widget.setMaximumWidth(340)
 
-        self.plot = pg.PlotWidget()
-        item = self.plot.getPlotItem()
-        item.setLabel("bottom", self.tr("Compass heading of the update"), units="°")
-        item.setLabel("left", self.tr("Error of B and C"), units="°")
-        item.getAxis("bottom").setTicks([[(h, f"{h % 360:03d}") for h in range(0, 361, 45)]])
-        item.setXRange(0, 360, padding=0.01)
-        item.setMenuEnabled(False)
-        item.hideButtons()
-        self.legend = item.addLegend(offset=(-10, 10))
-        self.curve_b = item.plot([], [], name="m_B")
-        self.curve_c = item.plot([], [], name="m_C")
-        self.mc_b = pg.ScatterPlotItem(size=7, symbol="o", name="m_B (Monte Carlo)")
-        self.mc_c = pg.ScatterPlotItem(size=7, symbol="s", name="m_C (Monte Carlo)")
-        item.addItem(self.mc_b)
-        item.addItem(self.mc_c)
-        self.best_line = pg.InfiniteLine(angle=90)
-        self.worst_line = pg.InfiniteLine(angle=90)
-        item.addItem(self.best_line)
-        item.addItem(self.worst_line)
+        self.plot_slot = LazyPlot(lambda: _error_plot(palettes), palettes)
 
         layout = QHBoxLayout(self)
         layout.addWidget(side_widget)
-        layout.addWidget(self.plot, 1)
-        palettes.changed.connect(self._restyle)
-        self._restyle(palettes.colours)
+        layout.addWidget(self.plot_slot, 1)
         self._recompute()
+
+    def plot_widget(self) -> ErrorPlot:
+        """The plot, built now if the window has not been painted yet (it is built after that)."""
+        return cast("ErrorPlot", self.plot_slot.widget())
+
+    @property
+    def plot(self) -> ErrorPlot:
+        """The plot (built now if it was not yet): :meth:`plot_widget`."""
+        return self.plot_widget()
 
     def errors(self) -> InstrumentErrors:
         return InstrumentErrors(
@@ -172,46 +170,12 @@ class AccuracyView(QWidget):
 
         self._tasks.run(self.tr("Monte Carlo check of m_B, m_C"), work, done, failed)
 
-    def _restyle(self, colours: Colours) -> None:
-        self.plot.setBackground(colours.plot_background)
-        style_axes(self.plot.getPlotItem(), colours)
-        colour_legend(self.legend, colours.plot_foreground)
-        self.best_line.setPen(pg.mkPen(colours.good, width=2, style=Qt.PenStyle.DashLine))
-        self.worst_line.setPen(pg.mkPen(colours.warning, width=2, style=Qt.PenStyle.DashLine))
-        self._redraw()
-
     def _redraw(self) -> None:
-        colours = self._palettes.colours
         analytic = self.analytic
         if analytic is None:
             return
-        self.curve_b.setData(
-            analytic.compass_deg, analytic.m_B_deg, pen=pg.mkPen(colours.series[1], width=2)
-        )
-        self.curve_c.setData(
-            analytic.compass_deg, analytic.m_C_deg, pen=pg.mkPen(colours.series[2], width=2)
-        )
-        if self.simulated is not None:
-            self.mc_b.setData(
-                self.simulated.compass_deg,
-                self.simulated.m_B_deg,
-                brush=pg.mkBrush(colours.series[1]),
-                pen=pg.mkPen(colours.plot_background),
-            )
-            self.mc_c.setData(
-                self.simulated.compass_deg,
-                self.simulated.m_C_deg,
-                brush=pg.mkBrush(colours.series[2]),
-                pen=pg.mkPen(colours.plot_background),
-            )
-        else:
-            self.mc_b.setData([], [])
-            self.mc_c.setData([], [])
+        self.plot_slot.call("show_errors", analytic, self.simulated)
         best, worst = analytic.best_heading(), analytic.worst_heading()
-        self.best_line.setPos(best)
-        self.worst_line.setPos(worst)
-        top = float(max(analytic.m_B_deg.max(), analytic.m_C_deg.max()))
-        self.plot.getPlotItem().setYRange(0.0, top * 1.45 if top > 0 else 1.0, padding=0)
         text = [
             self.tr("M_δ = {value:.2f}° (eq. 18).").format(value=float(analytic.M_deg.max())),
             self.tr(

@@ -7,6 +7,8 @@ until when it is valid, the deviation table both ways, and the curve.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, cast
+
 from PySide6.QtCore import Qt, Signal
 from PySide6.QtWidgets import (
     QAbstractItemView,
@@ -28,10 +30,19 @@ from compass_gui.core.coefficients import COEFFICIENT_NAMES, ShieldingConstants
 from compass_gui.core.model import DeviationTable, table_headings
 from compass_gui.core.records import IssuedCard, MagnetSet
 from compass_gui.survey.workspace import DisplayOptions
+from compass_gui.ui.lazy_plot import LazyPlot
 from compass_gui.ui.palettes import Colours, PaletteManager
-from compass_gui.ui.plots import DeviationPlot
+
+if TYPE_CHECKING:
+    from compass_gui.ui.plots import DeviationPlot
 
 __all__ = ["CardView", "DeviationTableWidget"]
+
+
+def _deviation_plot(palettes: PaletteManager) -> QWidget:
+    from compass_gui.ui.plots import DeviationPlot  # pyqtgraph: after the first paint
+
+    return DeviationPlot(palettes)
 
 
 class DeviationTableWidget(QTableWidget):
@@ -162,7 +173,7 @@ class CardView(QWidget):
         left.setMinimumWidth(330)
         left.setMaximumWidth(420)
 
-        self.plot = DeviationPlot(palettes)
+        self.plot_slot = LazyPlot(lambda: _deviation_plot(palettes), palettes, minimum_height=220)
         self.by_compass = DeviationTableWidget(self.tr("Compass"), self.tr("Magnetic"))
         self.by_magnetic = DeviationTableWidget(self.tr("Magnetic"), self.tr("Compass"))
         self.step = QComboBox()
@@ -187,7 +198,7 @@ class CardView(QWidget):
         right = QWidget()
         right_layout = QVBoxLayout(right)
         right_layout.setContentsMargins(0, 0, 0, 0)
-        right_layout.addWidget(self.plot, 2)
+        right_layout.addWidget(self.plot_slot, 2)
         right_layout.addWidget(tables, 3)
 
         body = QWidget()
@@ -212,6 +223,15 @@ class CardView(QWidget):
         self._restyle(palettes.colours)
         self.show_context(None, self._options)
 
+    def plot_widget(self) -> DeviationPlot:
+        """The curve, built now if the window has not been painted yet (it is built after that)."""
+        return cast("DeviationPlot", self.plot_slot.widget())
+
+    @property
+    def plot(self) -> DeviationPlot:
+        """The curve (built now if it was not yet): :meth:`plot_widget`."""
+        return self.plot_widget()
+
     # --- showing a card ------------------------------------------------------------------
 
     def show_context(
@@ -225,7 +245,7 @@ class CardView(QWidget):
         self.step.blockSignals(False)
         self.body.setVisible(context is not None)
         self.empty.setVisible(context is None)
-        self.plot.show_card(context, options.residual_tolerance_deg)
+        self.plot_slot.call("show_card", context, options.residual_tolerance_deg)
         if context is None:
             self.title.setText(heading)
             self.subtitle.setText("")

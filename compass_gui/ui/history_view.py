@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, cast
+
 from PySide6.QtCore import Qt
+from PySide6.QtGui import QColor
 from PySide6.QtWidgets import (
     QAbstractItemView,
     QHeaderView,
@@ -17,10 +20,19 @@ from PySide6.QtWidgets import (
 from compass_gui.core.coefficients import COEFFICIENT_NAMES
 from compass_gui.core.history import CardHistory
 from compass_gui.survey.workspace import DisplayOptions
+from compass_gui.ui.lazy_plot import LazyPlot
 from compass_gui.ui.palettes import PaletteManager
-from compass_gui.ui.plots import HistoryPlot
+
+if TYPE_CHECKING:
+    from compass_gui.ui.plots import HistoryPlot
 
 __all__ = ["HistoryView"]
+
+
+def _history_plot(palettes: PaletteManager) -> QWidget:
+    from compass_gui.ui.plots import HistoryPlot  # pyqtgraph: after the first paint
+
+    return HistoryPlot(palettes)
 
 
 class HistoryView(QWidget):
@@ -29,7 +41,7 @@ class HistoryView(QWidget):
         self._palettes = palettes
         self.summary = QLabel()
         self.summary.setWordWrap(True)
-        self.plot = HistoryPlot(palettes)
+        self.plot_slot = LazyPlot(lambda: _history_plot(palettes), palettes)
         self.table = QTableWidget(0, 9)
         self.table.setHorizontalHeaderLabels(
             [self.tr("Issued"), self.tr("Card"), *COEFFICIENT_NAMES, "λ", self.tr("Moved")]
@@ -40,7 +52,7 @@ class HistoryView(QWidget):
         self.table.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.ResizeToContents)
         self.table.horizontalHeader().setStretchLastSection(True)
         splitter = QSplitter(Qt.Orientation.Vertical)
-        splitter.addWidget(self.plot)
+        splitter.addWidget(self.plot_slot)
         splitter.addWidget(self.table)
         splitter.setStretchFactor(0, 3)
         splitter.setStretchFactor(1, 1)
@@ -48,8 +60,17 @@ class HistoryView(QWidget):
         layout.addWidget(self.summary)
         layout.addWidget(splitter, 1)
 
+    def plot_widget(self) -> HistoryPlot:
+        """The plot, built now if the window has not been painted yet (it is built after that)."""
+        return cast("HistoryPlot", self.plot_slot.widget())
+
+    @property
+    def plot(self) -> HistoryPlot:
+        """The plot (built now if it was not yet): :meth:`plot_widget`."""
+        return self.plot_widget()
+
     def show_history(self, history: CardHistory | None, options: DisplayOptions) -> None:
-        self.plot.show_history(history)
+        self.plot_slot.call("show_history", history)
         if history is None or not history.points:
             self.summary.setText(self.tr("No cards yet for this compass."))
             self.table.setRowCount(0)
@@ -79,7 +100,8 @@ class HistoryView(QWidget):
             for column, text in enumerate(cells):
                 item = QTableWidgetItem(text)
                 if point.drifted and column == len(cells) - 1:
-                    item.setForeground(self.palette().brightText())
+                    # the palette's warning colour: brightText is white on the day palette
+                    item.setForeground(QColor(self._palettes.colours.warning))
                 self.table.setItem(row, column, item)
         lines = [
             self.tr(

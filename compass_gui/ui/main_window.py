@@ -46,6 +46,7 @@ from compass_gui.ui.card_view import CardView
 from compass_gui.ui.converter_widget import ConverterWidget
 from compass_gui.ui.dialogs import CompassDialog, SettingsDialog, VesselDialog, confirm_delete
 from compass_gui.ui.history_view import HistoryView
+from compass_gui.ui.lazy_plot import build_after_first_paint
 from compass_gui.ui.navigator import Navigator, NavigatorItem
 from compass_gui.ui.palettes import PaletteManager
 from compass_gui.ui.printing import Printing
@@ -133,6 +134,7 @@ class MainWindow(QMainWindow):
         palettes.apply(workspace.setting(PALETTE))
         self._palette_actions[palettes.colours.name].setChecked(True)
         self.refresh()
+        build_after_first_paint(self)  # the plots: pyqtgraph is not waited for
 
     # --- building -----------------------------------------------------------------------
 
@@ -281,8 +283,16 @@ class MainWindow(QMainWindow):
     # --- showing -----------------------------------------------------------------------------
 
     def refresh(self, select: NavigatorItem | None = None) -> None:
-        """Rebuild the navigator from the log and show the selection (or the first vessel)."""
+        """Bring the navigator up to date with the log and show the selection (or the first vessel).
+
+        Only the rows that changed are touched; the views are shown again when
+        the row in view, or what its vessel holds, changed (the navigator says
+        so with ``picked``), or when the window let go of its selection.
+        """
         self.navigator.show_tree(self.workspace.tree(), select or self.selected)
+        current = self.navigator.current()
+        if current != self.selected:  # e.g. after a delete or a restore set it to None
+            self._picked(current)
 
     def _picked(self, item: NavigatorItem | None) -> None:
         self.selected = item

@@ -1,7 +1,10 @@
-"""The interactive plots: the deviation curve of a card, and a compass's history.
+"""The interactive plots: the deviation curve of a card, a compass's history, the update's errors.
 
-Views take model objects (a card context, a card history) and redraw when
-given new ones or when the palette changes. The numbers come from the core.
+Views take model objects (a card context, a card history, the errors of an
+update) and redraw when given new ones or when the palette changes. The
+numbers come from the core. Importing this module imports pyqtgraph (a
+quarter of a second): the views reach it through
+:class:`compass_gui.ui.lazy_plot.LazyPlot`, once the window has been painted.
 """
 
 from __future__ import annotations
@@ -14,13 +17,21 @@ import pyqtgraph as pg
 from PySide6.QtCore import QCoreApplication, Qt
 from PySide6.QtGui import QColor, QFont
 
+from compass_gui.core.accuracy import UpdateErrors
 from compass_gui.core.history import CardHistory
 from compass_gui.core.model import DeviationModel
 from compass_gui.core.records import IssuedCard
 from compass_gui.core.swing import Observation
 from compass_gui.ui.palettes import Colours, PaletteManager
 
-__all__ = ["DeviationPlot", "HistoryPlot", "colour_legend", "style_axes", "timestamp"]
+__all__ = [
+    "DeviationPlot",
+    "ErrorPlot",
+    "HistoryPlot",
+    "colour_legend",
+    "style_axes",
+    "timestamp",
+]
 
 pg.setConfigOptions(antialias=True)
 _CURVE_HEADINGS = np.arange(0.0, 360.5, 1.0)
@@ -296,3 +307,86 @@ class HistoryPlot(pg.GraphicsLayoutWidget):
         values = [v for p in history.points for v in p.coefficients_deg.values()] + found_y
         top = max(values) if values else 1.0
         self.age_label.setPos(today, top)
+
+
+class ErrorPlot(pg.PlotWidget):
+    """m_B and m_C of a single-heading update against its compass heading, best and worst marked."""
+
+    def __init__(self, palettes: PaletteManager, parent: object = None) -> None:
+        super().__init__(parent)
+        self._palettes = palettes
+        self._analytic: UpdateErrors | None = None
+        self._simulated: UpdateErrors | None = None
+        item = self.getPlotItem()
+        item.setLabel(
+            "bottom",
+            QCoreApplication.translate("AccuracyView", "Compass heading of the update"),
+            units="°",
+        )
+        item.setLabel(
+            "left", QCoreApplication.translate("AccuracyView", "Error of B and C"), units="°"
+        )
+        item.getAxis("bottom").setTicks(_HEADING_TICKS)
+        item.setXRange(0, 360, padding=0.01)
+        item.setMenuEnabled(False)
+        item.hideButtons()
+        self.legend = item.addLegend(offset=(-10, 10))
+        self.curve_b = item.plot([], [], name="m_B")
+        self.curve_c = item.plot([], [], name="m_C")
+        self.mc_b = pg.ScatterPlotItem(size=7, symbol="o", name="m_B (Monte Carlo)")
+        self.mc_c = pg.ScatterPlotItem(size=7, symbol="s", name="m_C (Monte Carlo)")
+        item.addItem(self.mc_b)
+        item.addItem(self.mc_c)
+        self.best_line = pg.InfiniteLine(angle=90)
+        self.worst_line = pg.InfiniteLine(angle=90)
+        item.addItem(self.best_line)
+        item.addItem(self.worst_line)
+        palettes.changed.connect(self._restyle)
+        self._restyle(palettes.colours)
+
+    def show_errors(self, analytic: UpdateErrors | None, simulated: UpdateErrors | None) -> None:
+        """The analytic curves (eq. 16) and, when there is one, the Monte Carlo check over them."""
+        self._analytic = analytic
+        self._simulated = simulated
+        self._redraw()
+
+    def _restyle(self, colours: Colours) -> None:
+        self.setBackground(colours.plot_background)
+        style_axes(self.getPlotItem(), colours)
+        colour_legend(self.legend, colours.plot_foreground)
+        self.best_line.setPen(pg.mkPen(colours.good, width=2, style=Qt.PenStyle.DashLine))
+        self.worst_line.setPen(pg.mkPen(colours.warning, width=2, style=Qt.PenStyle.DashLine))
+        self._redraw()
+
+    def _redraw(self) -> None:
+        colours = self._palettes.colours
+        analytic = self._analytic
+        if analytic is None:
+            return
+        self.curve_b.setData(
+            analytic.compass_deg, analytic.m_B_deg, pen=pg.mkPen(colours.series[1], width=2)
+        )
+        self.curve_c.setData(
+            analytic.compass_deg, analytic.m_C_deg, pen=pg.mkPen(colours.series[2], width=2)
+        )
+        simulated = self._simulated
+        if simulated is not None:
+            self.mc_b.setData(
+                simulated.compass_deg,
+                simulated.m_B_deg,
+                brush=pg.mkBrush(colours.series[1]),
+                pen=pg.mkPen(colours.plot_background),
+            )
+            self.mc_c.setData(
+                simulated.compass_deg,
+                simulated.m_C_deg,
+                brush=pg.mkBrush(colours.series[2]),
+                pen=pg.mkPen(colours.plot_background),
+            )
+        else:
+            self.mc_b.setData([], [])
+            self.mc_c.setData([], [])
+        self.best_line.setPos(analytic.best_heading())
+        self.worst_line.setPos(analytic.worst_heading())
+        top = float(max(analytic.m_B_deg.max(), analytic.m_C_deg.max()))
+        self.getPlotItem().setYRange(0.0, top * 1.45 if top > 0 else 1.0, padding=0)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import datetime as dt
+import shutil
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -10,6 +11,8 @@ import pytest
 from pytestqt.qtbot import QtBot
 
 from compass_gui.app import build_window
+from compass_gui.store.log import DATABASE_NAME
+from compass_gui.survey.workspace import open_workspace
 from compass_gui.ui.main_window import MainWindow
 
 
@@ -18,8 +21,22 @@ def data_dir(tmp_path: Path) -> Path:
     return tmp_path / "compass-data"
 
 
+@pytest.fixture(scope="session")
+def seeded_log(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A log with its demonstration, made once: seeding it anew for every test cost half a second."""
+    folder = tmp_path_factory.mktemp("seeded")
+    open_workspace(folder).log.close()  # closed: the WAL is folded into the database file
+    return folder / DATABASE_NAME
+
+
 @pytest.fixture
-def window(qtbot: QtBot, data_dir: Path) -> Iterator[MainWindow]:
+def window(
+    qtbot: QtBot, data_dir: Path, seeded_log: Path, request: pytest.FixtureRequest
+) -> Iterator[MainWindow]:
+    """The main window on a copy of the seeded log (``@pytest.mark.fresh_log``: on a new one)."""
+    if request.node.get_closest_marker("fresh_log") is None:
+        data_dir.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(seeded_log, data_dir / DATABASE_NAME)
     main = build_window(data_dir)
     qtbot.addWidget(main)
     main.show()

@@ -61,6 +61,11 @@ def test_an_update_that_left_the_compass_out_of_tolerance_says_so(window: MainWi
     point = window.workspace.history(compass.id).points[-1]
     assert point.drifted == ("C",)
     assert "⚠" in window.history_view.summary.text()
+    table = window.history_view.table
+    moved = table.item(0, table.columnCount() - 1)  # the newest card is the first row
+    assert moved.text().startswith("⚠ C +2.80°")
+    # legible: the warning colour, not the palette's white "bright text"
+    assert moved.foreground().color().name() == window.palettes.colours.warning.lower()
 
 
 def test_a_card_without_lambda_says_what_updates_need(window: MainWindow) -> None:

@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import pytest
 from PySide6.QtCore import Qt
 from PySide6.QtGui import QPalette
 from PySide6.QtWidgets import QApplication, QDialogButtonBox, QLineEdit, QMessageBox, QWidget
@@ -27,6 +28,7 @@ def _select(window: MainWindow, kind: str, index: int = 0) -> NavigatorItem:
     return items[index]
 
 
+@pytest.mark.fresh_log
 def test_first_start_seeds_the_demonstration(window: MainWindow) -> None:
     vessels = window.workspace.log.vessels()
     assert len(vessels) == 1 and vessels[0].demo

@@ -259,17 +259,26 @@ class ObservationList(QTableWidget):
         self.horizontalHeader().setStretchLastSection(True)
         self.setMinimumHeight(140)
         self.ids: list[int] = []
+        self._shown: list[tuple[str, ...]] = []  # the texts of each row, as shown
+        self.rows_filled = 0  # rows written since creation (a keystroke should write none)
 
     def show_rows(
         self, observations: Sequence[LogObservation], row: Callable[[LogObservation], Sequence[str]]
     ) -> None:
-        self.setRowCount(len(observations))
+        """Show the observations; only rows whose texts changed are written (typing costs nothing)."""
+        texts = [tuple(row(observation)) for observation in observations]
+        grew = len(texts) > len(self._shown)
+        self.setRowCount(len(texts))
         self.ids = [o.key for o in observations]
-        for index, observation in enumerate(observations):
-            for column, text in enumerate(row(observation)):
+        for index, cells in enumerate(texts):
+            if index < len(self._shown) and self._shown[index] == cells:
+                continue
+            for column, text in enumerate(cells):
                 self.setItem(index, column, QTableWidgetItem(text))
-        if observations:
-            self.scrollToBottom()
+            self.rows_filled += 1
+        self._shown = texts
+        if grew:
+            self.scrollToBottom()  # the newest reading in view
 
     def selected_id(self) -> int | None:
         row = self.currentRow()
