@@ -9,6 +9,7 @@ runs the core alone.
 from __future__ import annotations
 
 import os
+from collections.abc import Iterator
 
 import pytest
 from hypothesis import settings
@@ -29,3 +30,13 @@ def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
     for item in items:
         if _GUI_FIXTURES & set(getattr(item, "fixturenames", ())):
             item.add_marker(pytest.mark.gui)
+
+
+@pytest.fixture
+def umask() -> Iterator[None]:
+    """Each test sets its own umask; the one before is put back whatever happens."""
+    before = os.umask(0o022)
+    try:
+        yield
+    finally:
+        os.umask(before)

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import os
 import stat
-from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
@@ -13,16 +12,6 @@ from matplotlib.figure import Figure
 from compass_gui.report.page import Page, write_pdf
 
 pytestmark = pytest.mark.skipif(os.name != "posix", reason="POSIX permissions")
-
-
-@pytest.fixture
-def umask() -> Iterator[None]:
-    """Each test sets its own umask; the one before is put back whatever happens."""
-    before = os.umask(0o022)
-    try:
-        yield
-    finally:
-        os.umask(before)
 
 
 def _one_page() -> list[Figure]:

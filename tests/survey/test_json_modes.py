@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 import os
 import stat
-from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
@@ -13,16 +12,6 @@ import pytest
 from compass_gui.survey.workspace import write_json_atomically
 
 pytestmark = pytest.mark.skipif(os.name != "posix", reason="POSIX permissions")
-
-
-@pytest.fixture
-def umask() -> Iterator[None]:
-    """Each test sets its own umask; the one before is put back whatever happens."""
-    before = os.umask(0o022)
-    try:
-        yield
-    finally:
-        os.umask(before)
 
 
 def _mode(path: Path) -> int:
