@@ -95,13 +95,13 @@ def wizard_screenshots(window) -> list[Path]:  # type: ignore[no-untyped-def]
     from compass_gui.survey.full import AIRY_SEQUENCE, CHECKLIST, FullCompensationFlow
     from compass_gui.survey.shielding_flow import LambdaFlow
     from compass_gui.survey.update import UpdateFlow
-    from compass_gui.ui.wizards import FLOWS
+    from compass_gui.ui.wizards import WIZARDS
 
     log = window.workspace.log
     shots: list[Path] = []
 
     def grab(flow, name: str) -> None:  # type: ignore[no-untyped-def]
-        wizard = FLOWS[flow.KIND][1](flow, window.palettes, window)
+        wizard = WIZARDS[flow.KIND](flow, window.palettes, window)
         wizard.show()
         settle(250)
         path = HERE / f"{name}.png"
