@@ -29,7 +29,6 @@ import json
 import os
 import platform
 import shutil
-import statistics
 import subprocess
 import sys
 import tempfile
@@ -38,6 +37,7 @@ import timeit
 from collections.abc import Callable
 
 import numpy as np
+from processes import against_baseline  # benchmarks/processes.py, beside this script
 
 from compass_gui.core import (
     DeviationModel,
@@ -160,24 +160,13 @@ def main() -> None:
     cli_monte_carlo()
 
 
-def _wall(command: list[str]) -> float:
-    begin = time.perf_counter()
-    subprocess.run(command, check=True, capture_output=True, cwd=ROOT)
-    return time.perf_counter() - begin
-
-
 def cli_monte_carlo() -> None:
     """`compass-cli errors … --monte-carlo 1000000` against the baseline, whole processes."""
     script = _cli_script()
     example = os.path.join(ROOT, "resources", "examples", "errors.json")
     cli = [script, "errors", example, "--step", "15", "--monte-carlo", "1000000", "--seed", "1"]
     baseline = [sys.executable, "-c", BASELINE]
-    _wall(baseline), _wall(cli)  # warm the file cache
-    ours, theirs = [], []
-    for _ in range(PROCESS_RUNS):
-        theirs.append(_wall(baseline))
-        ours.append(_wall(cli))
-    mine, base = statistics.median(ours), statistics.median(theirs)
+    mine, base = against_baseline(cli, baseline, PROCESS_RUNS)
     ratio = mine / base
     print(
         f"compass-cli errors, 24 headings × 10⁶ trials (process): median of {PROCESS_RUNS} "

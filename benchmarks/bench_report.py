@@ -14,12 +14,12 @@ from __future__ import annotations
 
 import json
 import os
-import statistics
-import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
+
+from processes import against_baseline  # benchmarks/processes.py, beside this script
 
 COLD_RUNS = 9
 COLD_TARGET = 1.5
@@ -71,24 +71,13 @@ def main() -> None:
     cold(ROOT / "resources" / "examples" / "card.json", "resources/examples/card.json")
 
 
-def _wall(command: list[str]) -> float:
-    begin = time.perf_counter()
-    subprocess.run(command, check=True, capture_output=True, cwd=ROOT)
-    return time.perf_counter() - begin
-
-
 def cold(source: Path, name: str) -> float:
     """Median cold `compass-cli card` over median cold `import matplotlib.pyplot`, same run."""
     script = os.path.join(os.path.dirname(sys.executable), "compass-cli")
     with tempfile.TemporaryDirectory() as folder:
         card = [script, "card", str(source), "-o", str(Path(folder) / "card.pdf")]
         baseline = [sys.executable, "-c", "import matplotlib.pyplot"]
-        _wall(baseline), _wall(card)  # the file cache warm for both
-        ours, theirs = [], []
-        for _ in range(COLD_RUNS):
-            theirs.append(_wall(baseline))
-            ours.append(_wall(card))
-    mine, base = statistics.median(ours), statistics.median(theirs)
+        mine, base = against_baseline(card, baseline, COLD_RUNS)
     ratio = mine / base
     print(
         f"compass-cli card {name}, cold (process): median of {COLD_RUNS} {mine:.3f} s; "

@@ -9,28 +9,16 @@ Run after `uv sync --compile-bytecode`: `uv run python benchmarks/bench_uv.py`.
 
 from __future__ import annotations
 
-import statistics
-import subprocess
-import time
-from pathlib import Path
+from processes import against_baseline  # benchmarks/processes.py, beside this script
 
-ROOT = Path(__file__).resolve().parents[1]
 RUNS = 9
 
 
-def _median_seconds(command: list[str]) -> float:
-    times = []
-    for _ in range(RUNS):
-        start = time.perf_counter()
-        subprocess.run(command, cwd=ROOT, check=True, capture_output=True)
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
-
-
 def main() -> None:
-    baseline = _median_seconds(["uv", "run", "python", "-c", "import numpy"])
-    table = _median_seconds(
-        ["uv", "run", "compass-cli", "table", "resources/examples/card.json", "--step", "10"]
+    table, baseline = against_baseline(
+        ["uv", "run", "compass-cli", "table", "resources/examples/card.json", "--step", "10"],
+        ["uv", "run", "python", "-c", "import numpy"],
+        RUNS,
     )
     print(f'uv run python -c "import numpy":  {baseline:.3f} s (median of {RUNS})')
     print(f"uv run compass-cli table:         {table:.3f} s (median of {RUNS})")

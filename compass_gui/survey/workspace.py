@@ -419,17 +419,13 @@ class Workspace:
         except CompassError as error:
             raise InputError(name, str(error)) from None
 
-    def card_document(self, card_id: int) -> IssuedCard:
-        """The card to print or export: read from the log now and checked first (DamagedCardError)."""
-        return self.card_context(card_id)
-
     def survey_record(self, survey_id: int) -> SurveyRecord:
         """The survey with its observations, for the report or a file."""
         return self.log.survey_record(survey_id)
 
     def export_card(self, card_id: int, path: Path | str) -> None:
         """Write the card to a file (checked first: a damaged card is never written)."""
-        write_json_atomically(Path(path), card_to_document(self.card_document(card_id)))
+        write_json_atomically(Path(path), card_to_document(self.card_context(card_id)))
 
     def export_survey(self, survey_id: int, path: Path | str) -> None:
         write_json_atomically(Path(path), survey_to_document(self.survey_record(survey_id)))

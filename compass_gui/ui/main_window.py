@@ -642,7 +642,7 @@ class MainWindow(QMainWindow):
     def _card_pages(self):
         assert self.context is not None and self.context.card.id is not None
         return self.printing.card_pages(
-            self.workspace.card_document(self.context.card.id),  # read again and checked
+            self.workspace.card_context(self.context.card.id),  # read again and checked
             self.workspace.options().table_step_deg,
         )
 
@@ -650,7 +650,7 @@ class MainWindow(QMainWindow):
         assert self.context is not None and self.context.card.survey_id is not None
         return self.printing.report_pages(
             self.workspace.survey_record(self.context.card.survey_id),
-            self.workspace.card_document(self.context.card.key),
+            self.workspace.card_context(self.context.card.key),
             self.workspace.options().table_step_deg,
         )
 

@@ -54,7 +54,7 @@ def test_a_corrupted_coefficient_is_refused_everywhere(workspace: Workspace, cha
     with pytest.raises(DamagedCardError, match="damaged in the compass log"):
         workspace.card_context(current.id)
     with pytest.raises(DamagedCardError):
-        workspace.card_document(current.id)  # what printing and export take
+        workspace.card_context(current.id)  # what printing and export take
     with pytest.raises(DamagedCardError):
         workspace.export_card(current.id, workspace.log.folder / "out.json")
     assert not (workspace.log.folder / "out.json").exists()

@@ -27,6 +27,7 @@ from compass_gui.survey.state_check import checked_state
 from compass_gui.survey.update import UpdateFlow
 from compass_gui.survey.workspace import open_workspace
 from tests.faults.scripted_survey import ScriptedUser, demo_compass
+from tests.survey.test_update_flow import drive_to_readings_that_fit_no_compass
 
 NOW = dt.datetime(2026, 12, 13, 6, 30)
 SHIP = Ship.example("compensated")
@@ -174,15 +175,7 @@ def test_a_result_that_cannot_be_computed_is_remembered_as_such(
     log: CompassLog, computations: Counter
 ) -> None:
     flow = UpdateFlow.start(log, _compass_with_card(log), now=NOW)
-    flow.set_field("observer", "Me")
-    flow.leave("start")
-    flow.set_field("shore_readings", "40")
-    flow.leave("shore")
-    flow.set_entry(
-        "update",
-        ObservationEntry("direct", {"compass": "090", "deviation": "5", "readings": "120"}),
-    )
-    flow.leave("observation")
+    drive_to_readings_that_fit_no_compass(flow)
     for _ in range(3):
         assert "more than any settled compass" in flow.problem("result")
     assert computations.calls == 1

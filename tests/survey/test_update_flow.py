@@ -266,18 +266,22 @@ def test_resume_after_a_crash_loses_nothing(tmp_path: Path) -> None:
     log.close()
 
 
-def test_readings_that_fit_no_compass_block_the_result_with_the_reason(log: CompassLog) -> None:
-    flow = UpdateFlow.start(log, _compass_with_card(log), now=NOW)
+def drive_to_readings_that_fit_no_compass(flow: UpdateFlow) -> None:
+    """A deflector reading three times the shore reading: no settled compass gives that."""
     flow.set_field("observer", "Me")
     flow.leave("start")
     flow.set_field("shore_readings", "40")
     flow.leave("shore")
-    # a deflector reading three times the shore reading: no settled compass gives that
     flow.set_entry(
         "update",
         ObservationEntry("direct", {"compass": "090", "deviation": "5", "readings": "120"}),
     )
     flow.leave("observation")
+
+
+def test_readings_that_fit_no_compass_block_the_result_with_the_reason(log: CompassLog) -> None:
+    flow = UpdateFlow.start(log, _compass_with_card(log), now=NOW)
+    drive_to_readings_that_fit_no_compass(flow)
     assert "more than any settled compass" in flow.problem("result")
     assert flow.next_page("result") == "adjust"
     with pytest.raises(InputError):

@@ -9,6 +9,7 @@ from pytestqt.qtbot import QtBot
 
 from compass_gui.survey.workspace import LARGE_IMPORT_BYTES
 from compass_gui.ui.main_window import MainWindow
+from tests.survey.test_imports import CARD
 from tests.ui.helpers import read_next_message
 
 
@@ -56,15 +57,8 @@ def test_a_large_import_is_read_off_the_gui_thread(
 def test_a_card_already_in_the_log_is_refused_from_the_window(
     window: MainWindow, tmp_path: Path
 ) -> None:
-    card = {
-        "vessel": {"name": "Baltic Trader", "imo": "9074729"},
-        "compass": {"serial": "S-99"},
-        "date": "2026-06-01",
-        "coefficients": {"A": 0.2, "B": 1.5, "C": -0.5, "D": 1.0, "E": 0.1},
-        "lambda": 0.9,
-    }
     path = tmp_path / "card.json"
-    path.write_text(json.dumps(card), encoding="utf-8")
+    path.write_text(json.dumps(CARD), encoding="utf-8")
     assert window.import_file(str(path))
     texts = read_next_message()
     assert not window.import_file(str(path))

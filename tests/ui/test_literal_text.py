@@ -126,7 +126,7 @@ def test_a_bad_file_with_markup_in_its_name_is_refused_literally(
 def _import_bold_card(window: MainWindow, tmp_path: Path) -> int:
     """The demo's card, as a file of a vessel with markup in its name and serial, imported."""
     demo_card = next(data for _, data in window.navigator.items() if data.kind == "card")
-    document = card_to_document(window.workspace.card_document(demo_card.card_id))  # type: ignore[arg-type]
+    document = card_to_document(window.workspace.card_context(demo_card.card_id))  # type: ignore[arg-type]
     document["vessel"] = {"name": NAME, "imo": "", "call_sign": CALL_SIGN}
     document["compass"]["serial"] = SERIAL
     path = tmp_path / "bold.json"
