@@ -1,6 +1,8 @@
 """compass-gui: the desktop application's entry point.
 
-``compass-gui [--data-dir PATH] [--check]``. With ``--check`` the full
+``compass-gui [--data-dir PATH] [--lang CODE] [--check]``. ``--lang ru`` (or
+``pl``, ``en``) shows the program in that language for this start, whatever
+the setting says. With ``--check`` the full
 application starts on its data folder, and as soon as the main window has
 been shown and painted it prints the start-up time and exits 0 (non-zero
 with the reason if anything failed). With ``COMPASS_GUI_CHECK_PLOTS=1`` in
@@ -54,6 +56,11 @@ def _parse(argv: Sequence[str] | None) -> argparse.Namespace:
         help="folder of the compass log (default: the platform's data folder)",
     )
     parser.add_argument(
+        "--lang",
+        choices=("en", "ru", "pl"),
+        help="the language for this start (default: the setting, else the system's)",
+    )
+    parser.add_argument(
         "--check",
         action="store_true",
         help="start, wait until the window is painted, print the start-up time, exit",
@@ -93,7 +100,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         QStandardPaths.writableLocation(QStandardPaths.StandardLocation.AppDataLocation)
     )
     try:
-        window = build_window(folder)
+        window = build_window(folder, language=args.lang)
     except Exception as error:  # the reason, in words, instead of a traceback
         message = f"{APP_NAME}: {_why_not_started(folder, error)}"
         print(message, file=sys.stderr)
@@ -115,7 +122,10 @@ def main(argv: Sequence[str] | None = None) -> int:
                 return False
 
         def finish() -> None:
+            from compass_gui.ui.language import current_language
+
             print(f"{APP_NAME}: main window painted in {_process_age():.2f} s")
+            print(f"{APP_NAME}: language {current_language()}")
             if plots:
                 wait_for_plots()
                 return
@@ -152,7 +162,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args.check:
         for notice in start_notices_text(window):
             print(f"{APP_NAME}: {notice}", file=sys.stderr)
-    window.workspace.log.close()
+    from compass_gui.ui.language import latest_window
+
+    latest_window(window).workspace.log.close()
     return code
 
 
@@ -217,15 +229,22 @@ def start_notices(window: MainWindow) -> None:
         offer_restore_after_damage(window)
 
 
-def build_window(folder: Path) -> MainWindow:
-    """Open the log (seeding the demonstration on a new one) and build the main window."""
-    from compass_gui.core.settings import PALETTE
+def build_window(folder: Path, *, language: str | None = None) -> MainWindow:
+    """Open the log (seeding the demonstration on a new one) and build the main window.
+
+    The window is in ``language`` if given, else in the language set in the
+    log's settings, else in the system's.
+    """
+    from compass_gui.core.settings import LANGUAGE, PALETTE
     from compass_gui.survey.workspace import open_workspace
-    from compass_gui.ui.main_window import MainWindow
-    from compass_gui.ui.palettes import PaletteManager
+    from compass_gui.ui.language import install_language, resolve_language
 
     workspace = open_workspace(folder, wait_for_backup=False)
     try:
+        install_language(resolve_language(workspace.log.setting(LANGUAGE), language))
+        from compass_gui.ui.main_window import MainWindow
+        from compass_gui.ui.palettes import PaletteManager
+
         palettes = PaletteManager(workspace.log.setting(PALETTE))
         return MainWindow(workspace, palettes)
     except Exception:

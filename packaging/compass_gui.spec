@@ -1,6 +1,6 @@
 # PyInstaller spec: one folder, two executables (compass-gui and compass-cli) sharing it.
 #
-# Build from the project's folder (packaging/build.sh does this and smoke-tests the result):
+# Build from the project's folder (packaging/build does this and smoke-tests the result):
 #
 #     uv run --with pyinstaller pyinstaller packaging/compass_gui.spec --noconfirm \
 #         --distpath build/dist --workpath build/work
@@ -22,11 +22,15 @@ PACKAGING = ROOT / "packaging"
 ICON_DIR = PACKAGING / "icon"
 
 # -- data ------------------------------------------------------------------
-# The manual (read with importlib.resources) and pygeomag's coefficient files
+# The manual in every language and the translations (read with importlib.resources and
+# QTranslator from the package's folder), the icons, and pygeomag's coefficient files
 # (opened by path beside its modules). matplotlib's mpl-data is collected by
 # PyInstaller's own matplotlib hook; named here as well so the spec says it.
 DATAS = (
-    collect_data_files("compass_gui", includes=["resources/manual/**/*", "resources/icons/*"])
+    collect_data_files(
+        "compass_gui",
+        includes=["resources/manual/**/*", "resources/icons/*", "resources/i18n/*.qm"],
+    )
     + collect_data_files("pygeomag", includes=["wmm/*.COF"])
     + collect_data_files("matplotlib", subdir="mpl-data")
 )

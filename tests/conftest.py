@@ -22,6 +22,10 @@ settings.register_profile("default", derandomize=True, print_blob=True)
 settings.register_profile("explore", derandomize=False, max_examples=1000, print_blob=True)
 settings.load_profile("default")
 
+# The tests read English with a decimal point whatever the machine's language; the tests of
+# the translations install Russian and Polish themselves.
+os.environ["LANGUAGE"] = "en"
+os.environ["LC_ALL"] = "C.UTF-8"
 if os.environ.get("COMPASS_TEST_DISPLAY") != "1":
     os.environ["QT_QPA_PLATFORM"] = "offscreen"
 

@@ -23,6 +23,7 @@ import numpy as np
 
 from compass_gui.core.coefficients import DEG_PER_RAD, ExactCoefficients
 from compass_gui.core.errors import InputError
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP
 from compass_gui.core.model import DeviationModel
 
 __all__ = [
@@ -56,9 +57,17 @@ class InstrumentErrors:
         for item in fields(self):
             value = getattr(self, item.name)
             if isinstance(value, bool) or not isinstance(value, int | float):
-                raise InputError(f"sigma.{item.name}", f"expected a number, got {value!r}")
+                raise InputError(
+                    "sigma." + item.name,
+                    QT_TRANSLATE_NOOP("InputError", "expected a number, got {value!r}"),
+                    value=value,
+                )
             if not math.isfinite(value) or value < 0.0:
-                raise InputError(f"sigma.{item.name}", f"must be a number ≥ 0, got {value!r}")
+                raise InputError(
+                    "sigma." + item.name,
+                    QT_TRANSLATE_NOOP("InputError", "must be a number ≥ 0, got {value!r}"),
+                    value=value,
+                )
 
     @property
     def force_terms_rel(self) -> float:
@@ -173,7 +182,11 @@ def monte_carlo_update_errors(
     """
     if isinstance(trials, bool) or not isinstance(trials, int) or trials < 2:
         raise InputError(
-            "monte_carlo", f"the number of trials must be an integer ≥ 2, got {trials!r}"
+            QT_TRANSLATE_NOOP("InputField", "monte_carlo"),
+            QT_TRANSLATE_NOOP(
+                "InputError", "the number of trials must be an integer ≥ 2, got {value!r}"
+            ),
+            value=trials,
         )
     rng = rng if rng is not None else np.random.default_rng()
     card = coefficients if coefficients is not None else ExactCoefficients()

@@ -32,6 +32,7 @@ from typing import Literal
 import numpy as np
 
 from compass_gui.core.errors import InputError
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP, number
 
 __all__ = [
     "DEVIATION_EXAMPLE",
@@ -43,6 +44,7 @@ __all__ = [
     "format_deviation",
     "format_gyro_error",
     "format_heading",
+    "heading_value",
     "parse_deviation",
     "parse_gyro_error",
     "parse_heading",
@@ -52,9 +54,11 @@ __all__ = [
     "wrap360_array",
 ]
 
-HEADING_EXAMPLE = "045, 45, 045.5 or 045°30'"
-DEVIATION_EXAMPLE = "3.5, -1.2, 3.5E, 1.2 W or 1°30'W"
-GYRO_ERROR_EXAMPLE = "0.4 low, 0.4L, 0.4 high, 0.4H, +0.4, -0.4, 0.4E or 0.4W"
+HEADING_EXAMPLE = QT_TRANSLATE_NOOP("InputError", "045, 45, 045.5 or 045°30'")
+DEVIATION_EXAMPLE = QT_TRANSLATE_NOOP("InputError", "3.5, -1.2, 3.5E, 1.2 W or 1°30'W")
+GYRO_ERROR_EXAMPLE = QT_TRANSLATE_NOOP(
+    "InputError", "0.4 low, 0.4L, 0.4 high, 0.4H, +0.4, -0.4, 0.4E or 0.4W"
+)
 # The one statement of the gyro error's sign: the error is what is added to the gyro's reading.
 GYRO_ERROR_CONVENTION = "gyro reads low → add"  # true = gyro + error
 # A gyro further off than this is not settled (or not working): not one to find a deviation with.
@@ -90,6 +94,10 @@ _LETTER_RE = re.compile(
 )
 _TOKEN_RE = re.compile(r"\s*(\d+(?:\.\d*)?|\.\d+)\s*(°|''|'|\")?")
 _UNIT_RANK = {"°": 0, "'": 1, "''": 2, '"': 2}
+
+# The messages every angle parser gives (the example is what this field accepts).
+_EMPTY = QT_TRANSLATE_NOOP("InputError", "is empty; write it like {example}")
+_UNREADABLE = QT_TRANSLATE_NOOP("InputError", "cannot read {text!r}; write it like {example}")
 
 
 def wrap360(angle_deg: float) -> float:
@@ -140,15 +148,15 @@ def _magnitude(body: str) -> float | None:
         return None
     value = 0.0
     previous_rank = -1
-    for index, (number, unit) in enumerate(parts):
+    for index, (digits, unit) in enumerate(parts):
         rank = _UNIT_RANK[unit] if unit is not None else index
         if rank <= previous_rank or rank > 2:
             return None
         previous_rank = rank
         is_last = index == len(parts) - 1
-        if "." in number and not is_last:
+        if "." in digits and not is_last:
             return None  # 1.5 30 mixes a decimal degree with minutes
-        amount = float(number)
+        amount = float(digits)
         if rank > 0 and amount >= 60.0:
             return None
         value += amount / (60.0**rank)
@@ -157,11 +165,21 @@ def _magnitude(body: str) -> float | None:
 
 def _finite(value: float, field: str, example: str) -> float:
     if isinstance(value, bool) or not isinstance(value, int | float):
-        raise InputError(field, f"expected a number like {example}, got {value!r}")
-    number = float(value)
-    if not math.isfinite(number):
-        raise InputError(field, f"{number} is not a number; write it like {example}")
-    return number
+        raise InputError(
+            field,
+            QT_TRANSLATE_NOOP("InputError", "expected a number like {example}, got {value!r}"),
+            example=example,
+            value=value,
+        )
+    result = float(value)
+    if not math.isfinite(result):
+        raise InputError(
+            field,
+            QT_TRANSLATE_NOOP("InputError", "{value} is not a number; write it like {example}"),
+            value=result,
+            example=example,
+        )
+    return result
 
 
 def _parse_directed(
@@ -175,7 +193,7 @@ def _parse_directed(
     """A magnitude with its direction given by a sign or by a word/letter (before or after), not both."""
     cleaned = _clean(text)
     if not cleaned:
-        raise InputError(field, f"is empty; write it like {example}")
+        raise InputError(field, _EMPTY, example=example)
     letter_match = _LETTER_RE.match(cleaned)
     direction = 1.0
     body = cleaned
@@ -187,25 +205,31 @@ def _parse_directed(
         elif letter in minus:
             direction = -1.0
         else:
-            raise InputError(field, f"cannot read {text!r}; write it like {example}")
+            raise InputError(field, _UNREADABLE, text=text, example=example)
     sign = 1.0
     if body and body[0] in "+-":
         if letter_match:
             raise InputError(
                 field,
-                f"{text!r} has both a sign and {letters_say}; give one of them, like {example}",
+                QT_TRANSLATE_NOOP(
+                    "InputError",
+                    "{text!r} has both a sign and {letters}; give one of them, like {example}",
+                ),
+                text=text,
+                letters=letters_say,
+                example=example,
             )
         sign = -1.0 if body[0] == "-" else 1.0
         body = body[1:].strip()
     magnitude = _magnitude(body)
     if magnitude is None:
-        raise InputError(field, f"cannot read {text!r}; write it like {example}")
+        raise InputError(field, _UNREADABLE, text=text, example=example)
     return sign * direction * magnitude
 
 
 def parse_signed_angle(
     text: str | float,
-    field: str = "angle",
+    field: str = QT_TRANSLATE_NOOP("InputField", "angle"),
     *,
     limit_deg: float = 180.0,
     example: str = DEVIATION_EXAMPLE,
@@ -220,11 +244,18 @@ def parse_signed_angle(
     else:
         value = _parse_directed(text, field, example, _EAST, _WEST, "E/W")
     if abs(value) > limit_deg:
-        raise InputError(field, f"{value:g}° is beyond ±{limit_deg:g}°; check the reading")
+        raise InputError(
+            field,
+            QT_TRANSLATE_NOOP("InputError", "{value:g}° is beyond ±{limit:g}°; check the reading"),
+            value=value,
+            limit=limit_deg,
+        )
     return value + 0.0  # turn -0.0 into 0.0
 
 
-def parse_gyro_error(text: str | float, field: str = "gyro error") -> float:
+def parse_gyro_error(
+    text: str | float, field: str = QT_TRANSLATE_NOOP("InputField", "gyro error")
+) -> float:
     """Parse a gyro error as navigators write it; the value to add to the gyro's reading.
 
     The convention (:data:`GYRO_ERROR_CONVENTION`): true = gyro + error. A gyro
@@ -243,8 +274,14 @@ def parse_gyro_error(text: str | float, field: str = "gyro error") -> float:
     if abs(value) > GYRO_ERROR_LIMIT_DEG:
         raise InputError(
             field,
-            f"{abs(value):g}° is beyond ±{GYRO_ERROR_LIMIT_DEG:g}°: a gyro this far off is not settled; "
-            f"check the reading (write it like {GYRO_ERROR_EXAMPLE})",
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "{value:g}° is beyond ±{limit:g}°: a gyro this far off is not settled; "
+                "check the reading (write it like {example})",
+            ),
+            value=abs(value),
+            limit=GYRO_ERROR_LIMIT_DEG,
+            example=GYRO_ERROR_EXAMPLE,
         )
     return value + 0.0  # turn -0.0 into 0.0
 
@@ -259,11 +296,13 @@ def format_gyro_error(error_deg: float, decimals: int = 1) -> str:
     """
     rounded = round(error_deg, decimals)
     if rounded == 0.0:
-        return f"{0.0:.{decimals}f}°"
-    return f"{abs(rounded):.{decimals}f}° {'low' if rounded > 0 else 'high'}"
+        return f"{number(0.0, f'.{decimals}f')}°"
+    return f"{number(abs(rounded), f'.{decimals}f')}° {'low' if rounded > 0 else 'high'}"
 
 
-def parse_deviation(text: str | float, field: str = "deviation") -> float:
+def parse_deviation(
+    text: str | float, field: str = QT_TRANSLATE_NOOP("InputField", "deviation")
+) -> float:
     """Parse a deviation in degrees, easterly positive (|δ| ≤ 90°).
 
     >>> parse_deviation("3.5E"), parse_deviation("1 30 W"), parse_deviation("-1,2")
@@ -272,7 +311,9 @@ def parse_deviation(text: str | float, field: str = "deviation") -> float:
     return parse_signed_angle(text, field, limit_deg=90.0)
 
 
-def parse_heading(text: str | float, field: str = "heading") -> float:
+def parse_heading(
+    text: str | float, field: str = QT_TRANSLATE_NOOP("InputField", "heading")
+) -> float:
     """Parse a heading or bearing in degrees, returned in [0, 360).
 
     360 is read as north (000). Signs and E/W letters are refused: a heading
@@ -284,14 +325,19 @@ def parse_heading(text: str | float, field: str = "heading") -> float:
     if isinstance(text, str):
         cleaned = _clean(text)
         if not cleaned:
-            raise InputError(field, f"is empty; write it like {HEADING_EXAMPLE}")
+            raise InputError(field, _EMPTY, example=HEADING_EXAMPLE)
         value = _magnitude(cleaned)
         if value is None:
-            raise InputError(field, f"cannot read {text!r}; write it like {HEADING_EXAMPLE}")
+            raise InputError(field, _UNREADABLE, text=text, example=HEADING_EXAMPLE)
     else:
         value = _finite(text, field, HEADING_EXAMPLE)
     if not 0.0 <= value <= 360.0:
-        raise InputError(field, f"{value:g}° is outside 0–360; write it like {HEADING_EXAMPLE}")
+        raise InputError(
+            field,
+            QT_TRANSLATE_NOOP("InputError", "{value:g}° is outside 0–360; write it like {example}"),
+            value=value,
+            example=HEADING_EXAMPLE,
+        )
     return wrap360(value)
 
 
@@ -311,12 +357,22 @@ def format_heading(heading_deg: float, decimals: int = 1, *, dm: bool = False) -
     """
     if dm:
         degrees, minutes = _dm(wrap360(heading_deg))
-        return f"{degrees % 360:03d}°{minutes:02.0f}′"
-    rounded = round(wrap360(heading_deg), decimals)
-    if rounded >= 360.0:
-        rounded = 0.0
+        return f"{degrees % 360:03d}°{number(minutes, '02.0f')}′"
+    rounded = heading_value(heading_deg, decimals)
     width = 4 + decimals if decimals > 0 else 3
-    return f"{rounded:0{width}.{decimals}f}°"
+    return f"{number(rounded, f'0{width}.{decimals}f')}°"
+
+
+def heading_value(heading_deg: float, decimals: int = 1) -> float:
+    """The heading :func:`format_heading` shows: in [0, 360), rounded (359.96 is 0.0).
+
+    For a message template that formats it itself (``"{heading:05.1f}°"``).
+
+    >>> heading_value(359.96), heading_value(-45.04)
+    (0.0, 315.0)
+    """
+    rounded = round(wrap360(heading_deg), decimals)
+    return 0.0 if rounded >= 360.0 else rounded
 
 
 def format_deviation(deviation_deg: float, decimals: int = 1, *, style: AngleStyle = "sign") -> str:
@@ -331,10 +387,10 @@ def format_deviation(deviation_deg: float, decimals: int = 1, *, style: AngleSty
         degrees, minutes = _dm(abs(deviation_deg))
         if degrees == 0 and minutes == 0:
             return "0°00′"
-        return f"{degrees}°{minutes:02.0f}′ {'E' if deviation_deg > 0 else 'W'}"
+        return f"{degrees}°{number(minutes, '02.0f')}′ {'E' if deviation_deg > 0 else 'W'}"
     rounded = round(deviation_deg, decimals)
     if rounded == 0.0:
-        return f"{0.0:.{decimals}f}°"
+        return f"{number(0.0, f'.{decimals}f')}°"
     if style == "letter":
-        return f"{abs(rounded):.{decimals}f}° {'E' if rounded > 0 else 'W'}"
-    return f"{rounded:+.{decimals}f}°"
+        return f"{number(abs(rounded), f'.{decimals}f')}° {'E' if rounded > 0 else 'W'}"
+    return f"{number(rounded, f'+.{decimals}f')}°"

@@ -84,6 +84,7 @@ from compass_gui.core.accuracy import InstrumentErrors
 from compass_gui.core.angles import format_heading
 from compass_gui.core.coefficients import DEG_PER_RAD, ExactCoefficients
 from compass_gui.core.errors import GeometryError, InputError, UnstableCompassError
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP, format_text, translate
 from compass_gui.core.model import DeviationModel
 from compass_gui.core.position import format_utc
 from compass_gui.core.records import CompassCheck
@@ -122,7 +123,12 @@ class BookSigma(InstrumentErrors):
         super().__post_init__()
         for name in ("deviation_deg", "force_rel"):
             if getattr(self, name) == 0.0:
-                raise InputError(f"sigma.{name}", "must be positive: no reading is without error")
+                raise InputError(
+                    "sigma." + name,
+                    QT_TRANSLATE_NOOP(
+                        "InputError", "must be positive: no reading is without error"
+                    ),
+                )
 
 
 @dataclass(frozen=True)
@@ -217,14 +223,22 @@ def _check_arguments(lam: float | None, tolerance_deg: float) -> None:
         or not isinstance(lam, int | float)
         or not (math.isfinite(lam) and 0.0 < lam < 2.0)
     ):
-        raise InputError("lambda", f"λ = {lam!r} is not a shielding coefficient (0 < λ < 2)")
+        raise InputError(
+            QT_TRANSLATE_NOOP("InputField", "lambda"),
+            QT_TRANSLATE_NOOP(
+                "InputError", "λ = {value!r} is not a shielding coefficient (0 < λ < 2)"
+            ),
+            value=lam,
+        )
     if (
         isinstance(tolerance_deg, bool)
         or not isinstance(tolerance_deg, int | float)
         or not (math.isfinite(tolerance_deg) and tolerance_deg > 0.0)
     ):
         raise InputError(
-            "tolerance", f"must be a positive number of degrees, got {tolerance_deg!r}"
+            QT_TRANSLATE_NOOP("InputField", "tolerance"),
+            QT_TRANSLATE_NOOP("InputError", "must be a positive number of degrees, got {value!r}"),
+            value=tolerance_deg,
         )
 
 
@@ -254,8 +268,13 @@ def _system(
         if p1 <= 0.0:
             # the slope of eq. (1) is positive for every compass that settles (core.model)
             raise UnstableCompassError(
-                f"a deviation of {check.deviation_deg:+.1f}° on {format_heading(check.compass_deg)} "
-                "is more than the card's A, D, E allow any settled compass: check its sign"
+                QT_TRANSLATE_NOOP(
+                    "InputError",
+                    "a deviation of {deviation:+.1f}° on {heading} is more than the card's A, D, E "
+                    "allow any settled compass: check its sign",
+                ),
+                deviation=check.deviation_deg,
+                heading=format_heading(check.compass_deg),
             )
         delta1 = sdel - A * cdel - D * s2 - E * c2
         # eq. (3), whitened by p₁σ_δ
@@ -268,7 +287,10 @@ def _system(
             skipped += 1
             continue
         if force <= 0.0 or check.shore_force <= 0.0:
-            raise InputError("force", "deflector readings are positive")
+            raise InputError(
+                QT_TRANSLATE_NOOP("InputField", "force"),
+                QT_TRANSLATE_NOOP("InputError", "deflector readings are positive"),
+            )
         forces += 1
         q = force / (lam * check.shore_force)
         p2 = sdel - A * cdel + D * s2 + E * c2
@@ -310,9 +332,21 @@ def _system(
         )
     warnings = []
     if skipped:
-        why = "the card has no λ" if lam is None else "it has no shore reading"
         warnings.append(
-            f"{skipped} deflector reading(s) left out: {why}; their deviations are used"
+            translate(
+                "Book",
+                "%n deflector reading(s) left out: the card has no λ; their deviations are used",
+                None,
+                skipped,
+            )
+            if lam is None
+            else translate(
+                "Book",
+                "%n deflector reading(s) left out: it has no shore reading; their deviations are "
+                "used",
+                None,
+                skipped,
+            )
         )
     return _System(
         design, rhs, np.array(deviation_rows, dtype=int), equations, forces, tuple(warnings)
@@ -393,15 +427,28 @@ def _best_next(
 def _where(next_check: _Next) -> str:
     text = format_heading(next_check.heading_deg, 0)
     if next_check.opposite_deg is not None:
-        text += f" (or {format_heading(next_check.opposite_deg, 0)})"
+        return format_text(
+            translate("Book", "{heading} (or {opposite})"),
+            heading=text,
+            opposite=format_heading(next_check.opposite_deg, 0),
+        )
     return text
 
 
-def _on(headings: Sequence[float]) -> str:
+def _on_values(headings: Sequence[float]) -> dict[str, str]:
+    """The headings as :func:`_on` says them: ``headings`` (four or fewer) or ``low`` and ``high``."""
     shown = [format_heading(h, 0) for h in headings]
     if len(shown) <= 4:
-        return "on " + ", ".join(shown)
-    return f"between {min(shown)} and {max(shown)}"
+        return {"headings": ", ".join(shown)}
+    return {"low": min(shown), "high": max(shown)}
+
+
+def _on(headings: Sequence[float]) -> str:
+    """``on 040°, 130°``, or ``between 010° and 350°`` for more than four headings."""
+    values = _on_values(headings)
+    if "headings" in values:
+        return format_text(translate("Book", "on {headings}"), **values)
+    return format_text(translate("Book", "between {low} and {high}"), **values)
 
 
 def _too_few_advice(
@@ -414,12 +461,23 @@ def _too_few_advice(
     if used:
         next_check = _best_next(_information(_system(card, lam, used, sigma)), model, sigma)
     if next_check is None:
-        deflector = " (or on one with a deflector reading)" if lam is not None else ""
+        if lam is not None:
+            return (
+                translate(
+                    "Book",
+                    "check the compass error on two headings about 90° apart (or on one with a "
+                    "deflector reading)",
+                ),
+                None,
+            )
         return (
-            "check the compass error on two headings about 90° apart" + deflector,
+            translate("Book", "check the compass error on two headings about 90° apart"),
             None,
         )
-    return f"check on {_where(next_check)} next", next_check
+    return (
+        format_text(translate("Book", "check on {heading} next"), heading=_where(next_check)),
+        next_check,
+    )
 
 
 def estimate_from_checks(
@@ -440,14 +498,29 @@ def estimate_from_checks(
     _check_arguments(lam, tolerance_deg)
     used = _used(checks)
     if not used:
-        raise GeometryError("no checks to use: every check is excluded or there are none")
+        raise GeometryError(
+            QT_TRANSLATE_NOOP(
+                "InputError", "no checks to use: every check is excluded or there are none"
+            )
+        )
     system = _system(card, lam, used, sigma)
     info = _information(system)
     if system.equations < 2 or _is_singular(info):
-        where = _on(sorted({c.compass_deg for c in used}))
+        where = _on_values(sorted({c.compass_deg for c in used}))
         raise GeometryError(
-            f"{len(used)} check(s) {where} cannot separate B and C: a deviation check on "
-            "another heading is needed"
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "{count} check(s) on {headings} cannot separate B and C: a deviation check on "
+                "another heading is needed",
+            )
+            if "headings" in where
+            else QT_TRANSLATE_NOOP(
+                "InputError",
+                "{count} check(s) between {low} and {high} cannot separate B and C: a deviation "
+                "check on another heading is needed",
+            ),
+            count=len(used),
+            **where,
         )
     design, rhs = system.design, system.rhs
     normal = design.T @ design
@@ -463,10 +536,19 @@ def estimate_from_checks(
         scale = chi2 / dof
         a_posteriori = True
         warnings.append(
-            f"the checks scatter {math.sqrt(scale):.1f} times more than the instruments' errors "
-            f"allow (χ² = {chi2:.1f} on {dof} degrees of freedom, beyond the 99 % limit): the "
-            "standard errors are scaled by it; look for a sign entered the wrong way (E/W), a "
-            "mistyped heading, or A, D, E changed since the card (a swing is then due)"
+            format_text(
+                translate(
+                    "Book",
+                    "the checks scatter {factor:.1f} times more than the instruments' errors allow "
+                    "(χ² = {chi2:.1f} on {dof} degrees of freedom, beyond the 99 % limit): the "
+                    "standard errors are scaled by it; look for a sign entered the wrong way "
+                    "(E/W), a mistyped heading, or A, D, E changed since the card (a swing is "
+                    "then due)",
+                ),
+                factor=math.sqrt(scale),
+                chi2=chi2,
+                dof=dof,
+            )
         )
     cov = inverse[:2, :2] * scale
     B, C = float(theta[0]), float(theta[1])
@@ -479,9 +561,14 @@ def estimate_from_checks(
         after, _ = now.deviation_by_compass(_TABLE_GRID)
     except UnstableCompassError:
         raise UnstableCompassError(
-            f"these checks give B = {B * DEG_PER_RAD:+.1f}°, C = {C * DEG_PER_RAD:+.1f}°, more "
-            "than any settled compass could have; check the deviations' signs (easterly "
-            "positive), the headings and the deflector readings"
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "these checks give B = {B:+.1f}°, C = {C:+.1f}°, more than any settled compass "
+                "could have; check the deviations' signs (easterly positive), the headings and "
+                "the deflector readings",
+            ),
+            B=B * DEG_PER_RAD,
+            C=C * DEG_PER_RAD,
         ) from None
     before, _ = DeviationModel(card).deviation_by_compass(_TABLE_GRID)
     change = after - before
@@ -523,25 +610,48 @@ def estimate_from_checks(
         next_check = _best_next(info, now, sigma, scale)
     advice = []
     if next_check is not None:
-        gain = f"it would fix B and C to ±{next_check.std_deg:.1f}°"
         if not well_fixed:
             advice.append(
-                f"Check on {_where(next_check)} next: the checks {_on(sorted(set(headings.tolist())))} "
-                f"cannot separate B and C well (geometry {geometry:.1f}, more than {GEOMETRY_LIMIT:g}); "
-                f"{gain}."
+                format_text(
+                    translate(
+                        "Book",
+                        "Check on {heading} next: the checks {on} cannot separate B and C well "
+                        "(geometry {geometry:.1f}, more than {limit:g}); it would fix B and C to "
+                        "±{std:.1f}°.",
+                    ),
+                    heading=_where(next_check),
+                    on=_on(sorted(set(headings.tolist()))),
+                    geometry=geometry,
+                    limit=GEOMETRY_LIMIT,
+                    std=next_check.std_deg,
+                )
             )
         else:
             advice.append(
-                f"Check on {_where(next_check)} next: the card may be off by more than the "
-                f"tolerance, not yet certainly; {gain}."
+                format_text(
+                    translate(
+                        "Book",
+                        "Check on {heading} next: the card may be off by more than the tolerance, "
+                        "not yet certainly; it would fix B and C to ±{std:.1f}°.",
+                    ),
+                    heading=_where(next_check),
+                    std=next_check.std_deg,
+                )
             )
     if dof >= 2:
         for check, score in zip(used, standardised, strict=True):
             if score is not None and abs(score) > _SUSPECT_LIMIT:
                 advice.append(
-                    f"The check on {format_heading(check.compass_deg)} at "
-                    f"{format_utc(check.observed)} lies {abs(score):.1f}σ from the others: "
-                    "check it, or exclude it."
+                    format_text(
+                        translate(
+                            "Book",
+                            "The check on {heading} at {time} lies {score:.1f}σ from the others: "
+                            "check it, or exclude it.",
+                        ),
+                        heading=format_heading(check.compass_deg),
+                        time=format_utc(check.observed),
+                        score=abs(score),
+                    )
                 )
     return BookEstimate(
         B_deg=B * DEG_PER_RAD,
@@ -574,22 +684,21 @@ def estimate_from_checks(
 
 def _moved(estimate: BookEstimate) -> str:
     """``B has moved +1.8° ± 0.3°`` (and C, if it moved too; both if neither alone is clear)."""
-    parts = []
-    for name, delta, std in (
-        ("B", estimate.delta_B_deg, estimate.std_B_deg),
-        ("C", estimate.delta_C_deg, estimate.std_C_deg),
-    ):
-        if abs(delta) > _SIGNIFICANCE_SIGMAS * std:
-            parts.append((name, delta, std))
-    if not parts:
-        parts = [
-            ("B", estimate.delta_B_deg, estimate.std_B_deg),
-            ("C", estimate.delta_C_deg, estimate.std_C_deg),
-        ]
-    cells = [f"{delta:+.1f}° ± {std:.1f}°" for _, delta, std in parts]
-    if len(parts) == 1:
-        return f"{parts[0][0]} has moved {cells[0]}"
-    return f"B has moved {cells[0]} and C {cells[1]}"
+    b_moved = abs(estimate.delta_B_deg) > _SIGNIFICANCE_SIGMAS * estimate.std_B_deg
+    c_moved = abs(estimate.delta_C_deg) > _SIGNIFICANCE_SIGMAS * estimate.std_C_deg
+    b = {"delta": estimate.delta_B_deg, "std": estimate.std_B_deg}
+    c = {"delta": estimate.delta_C_deg, "std": estimate.std_C_deg}
+    if b_moved and not c_moved:
+        return format_text(translate("Book", "B has moved {delta:+.1f}° ± {std:.1f}°"), **b)
+    if c_moved and not b_moved:
+        return format_text(translate("Book", "C has moved {delta:+.1f}° ± {std:.1f}°"), **c)
+    return format_text(
+        translate("Book", "B has moved {b:+.1f}° ± {b_std:.1f}° and C {c:+.1f}° ± {c_std:.1f}°"),
+        b=b["delta"],
+        b_std=b["std"],
+        c=c["delta"],
+        c_std=c["std"],
+    )
 
 
 def book_verdict(
@@ -621,42 +730,91 @@ def book_verdict(
         next_deg = None if next_check is None else next_check.heading_deg
         sentence = advice[0].upper() + advice[1:] + "."
         if not used:
-            left_out = f" ({len(given)} excluded)" if given else ""
-            message = f"No checks to use yet{left_out}: {advice}"
+            if given:
+                message = format_text(
+                    translate(
+                        "Book", "No checks to use yet (%n excluded): {advice}", None, len(given)
+                    ),
+                    advice=advice,
+                )
+            else:
+                message = format_text(
+                    translate("Book", "No checks to use yet: {advice}"), advice=advice
+                )
             return BookVerdict(None, given, message, sentence, next_deg)
-        count = f"{len(used)} check{'s' if len(used) != 1 else ''}"
-        where = _on(sorted({c.compass_deg for c in used}))
-        message = f"Too few checks to fix B and C ({count}, {where}): {advice}"
-        return BookVerdict(None, given, message, sentence, next_deg)
-    tolerance = f"tolerance {tolerance_deg:g}°"
-    e = estimate
-    if not e.well_fixed:
-        where = _on(sorted(set(e.headings_deg)))
-        heading = (
-            f"check on {format_heading(e.next_heading_deg, 0)} next"
-            if e.next_heading_deg is not None
-            else "check on a heading about 90° from these"
+        message = format_text(
+            translate("Book", "Too few checks to fix B and C ({count}, {where}): {advice}"),
+            count=translate("Book", "%n check(s)", None, len(used)),
+            where=_on(sorted({c.compass_deg for c in used})),
+            advice=advice,
         )
-        message = f"Too few well-spread checks to fix B and C ({e.used} checks, {where}): {heading}"
+        return BookVerdict(None, given, message, sentence, next_deg)
+    tolerance = format_text(translate("Book", "tolerance {tolerance:g}°"), tolerance=tolerance_deg)
+    e = estimate
+    change = {"change": e.table_change_deg, "tolerance": tolerance}
+    if not e.well_fixed:
+        heading = (
+            format_text(
+                translate("Book", "check on {heading} next"),
+                heading=format_heading(e.next_heading_deg, 0),
+            )
+            if e.next_heading_deg is not None
+            else translate("Book", "check on a heading about 90° from these")
+        )
+        message = format_text(
+            translate(
+                "Book", "Too few well-spread checks to fix B and C ({count}, {where}): {heading}"
+            ),
+            count=translate("Book", "%n check(s)", None, e.used),
+            where=_on(sorted(set(e.headings_deg))),
+            heading=heading,
+        )
     elif e.significant:
-        message = (
-            f"{_moved(e)} since the card: the card is off by up to {e.table_change_deg:.1f}° "
-            f"({tolerance}); restore B and C with the corrector magnets or issue a new card"
+        message = format_text(
+            translate(
+                "Book",
+                "{moved} since the card: the card is off by up to {change:.1f}° ({tolerance}); "
+                "restore B and C with the corrector magnets or issue a new card",
+            ),
+            moved=_moved(e),
+            **change,
         )
     elif not e.within_tolerance:
-        heading = (
-            f": check on {format_heading(e.next_heading_deg, 0)} next"
-            if e.next_heading_deg is not None
-            else ""
-        )
-        message = (
-            f"The card may be off by up to {e.table_change_deg:.1f}° ± "
-            f"{e.table_change_std_deg:.1f}° ({tolerance}), not yet certainly{heading}"
-        )
+        if e.next_heading_deg is not None:
+            message = format_text(
+                translate(
+                    "Book",
+                    "The card may be off by up to {change:.1f}° ± {std:.1f}° ({tolerance}), not "
+                    "yet certainly: check on {heading} next",
+                ),
+                std=e.table_change_std_deg,
+                heading=format_heading(e.next_heading_deg, 0),
+                **change,
+            )
+        else:
+            message = format_text(
+                translate(
+                    "Book",
+                    "The card may be off by up to {change:.1f}° ± {std:.1f}° ({tolerance}), not "
+                    "yet certainly",
+                ),
+                std=e.table_change_std_deg,
+                **change,
+            )
     else:
-        message = (
-            f"The book agrees with the card (B {e.B_deg:+.1f}° ± {e.std_B_deg:.1f}°, "
-            f"C {e.C_deg:+.1f}° ± {e.std_C_deg:.1f}° from {e.used} checks; the table would "
-            f"change by at most {e.table_change_deg:.1f}°, {tolerance})"
+        message = format_text(
+            translate(
+                "Book",
+                "The book agrees with the card (B {B:+.1f}° ± {std_B:.1f}°, C {C:+.1f}° ± "
+                "{std_C:.1f}° from %n check(s); the table would change by at most {change:.1f}°, "
+                "{tolerance})",
+                None,
+                e.used,
+            ),
+            B=e.B_deg,
+            std_B=e.std_B_deg,
+            C=e.C_deg,
+            std_C=e.std_C_deg,
+            **change,
         )
     return BookVerdict(estimate, given, message, e.advice, e.next_heading_deg)

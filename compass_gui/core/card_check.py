@@ -20,6 +20,7 @@ import numpy as np
 
 from compass_gui.core.coefficients import ExactCoefficients
 from compass_gui.core.errors import CompassError, InputError
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP
 from compass_gui.core.model import DeviationModel, table_headings
 from compass_gui.core.records import Card
 
@@ -35,6 +36,71 @@ class DamagedCardError(CompassError):
     """A stored card whose coefficients no longer give the tables it was issued with."""
 
 
+# Why a card is refused, said of "the card" (what=None) or of the card the caller names
+# ({what}, e.g. "the new card"): (of the card, of {what}).
+_INCOMPLETE = (
+    QT_TRANSLATE_NOOP(
+        "InputError", "the card is damaged in the compass log: its stored table is incomplete"
+    ),
+    QT_TRANSLATE_NOOP(
+        "InputError", "{what} is damaged in the compass log: its stored table is incomplete"
+    ),
+)
+_NO_COMPASS = (
+    QT_TRANSLATE_NOOP(
+        "InputError",
+        "the card is damaged in the compass log: its coefficients describe no compass",
+    ),
+    QT_TRANSLATE_NOOP(
+        "InputError", "{what} is damaged in the compass log: its coefficients describe no compass"
+    ),
+)
+_COMPASS_MISSED = (
+    QT_TRANSLATE_NOOP(
+        "InputError",
+        "the card is damaged in the compass log: on compass heading {heading:03.0f}° its "
+        "coefficients give {now:+.2f}° where the card was issued with {sealed:+.2f}°. It is not "
+        "shown or printed; restore a backup (File → Restore from backup) or import the card again",
+    ),
+    QT_TRANSLATE_NOOP(
+        "InputError",
+        "{what} is damaged in the compass log: on compass heading {heading:03.0f}° its "
+        "coefficients give {now:+.2f}° where the card was issued with {sealed:+.2f}°. It is not "
+        "shown or printed; restore a backup (File → Restore from backup) or import the card again",
+    ),
+)
+_MAGNETIC_MISSED = (
+    QT_TRANSLATE_NOOP(
+        "InputError",
+        "the card is damaged in the compass log: on magnetic heading {heading:03.0f}° its "
+        "coefficients give {now:+.2f}° where the card was issued with {sealed:+.2f}°. It is not "
+        "shown or printed; restore a backup (File → Restore from backup) or import the card again",
+    ),
+    QT_TRANSLATE_NOOP(
+        "InputError",
+        "{what} is damaged in the compass log: on magnetic heading {heading:03.0f}° its "
+        "coefficients give {now:+.2f}° where the card was issued with {sealed:+.2f}°. It is not "
+        "shown or printed; restore a backup (File → Restore from backup) or import the card again",
+    ),
+)
+_DAMAGED = (
+    QT_TRANSLATE_NOOP(
+        "InputError",
+        "the card is damaged in the compass log: {damage}. It is not shown or printed; restore a "
+        "backup (File → Restore from backup) or import the card again",
+    ),
+    QT_TRANSLATE_NOOP(
+        "InputError",
+        "{what} is damaged in the compass log: {damage}. It is not shown or printed; restore a "
+        "backup (File → Restore from backup) or import the card again",
+    ),
+)
+
+
+def _said(texts: tuple[str, str], what: str | None) -> str:
+    return texts[0] if what is None else texts[1]
+
+
 def card_seal(coefficients: ExactCoefficients) -> tuple[float, ...]:
     """The card's tables: deviations by compass heading, then by magnetic heading, at :data:`SEAL_HEADINGS`."""
     model = DeviationModel(coefficients)
@@ -42,38 +108,41 @@ def card_seal(coefficients: ExactCoefficients) -> tuple[float, ...]:
     by_magnetic = model.table_by_magnetic(SEAL_HEADINGS).deviation_deg
     values = np.round(np.concatenate([by_compass, by_magnetic]), _SEAL_DECIMALS)
     if not np.all(np.isfinite(values)):
-        raise InputError("coefficients", "they give no finite deviation table")
+        raise InputError(
+            QT_TRANSLATE_NOOP("InputField", "coefficients"),
+            QT_TRANSLATE_NOOP("InputError", "they give no finite deviation table"),
+        )
     return tuple(float(v) + 0.0 for v in values)
 
 
 def check_seal(
-    coefficients: ExactCoefficients, seal: Sequence[float], what: str = "the card"
+    coefficients: ExactCoefficients, seal: Sequence[float], what: str | None = None
 ) -> None:
-    """DamagedCardError unless the coefficients give the sealed tables."""
+    """DamagedCardError unless the coefficients give the sealed tables.
+
+    ``what`` names the card in the message (``"the new card"``); None: "the card".
+    """
     if len(seal) != 2 * SEAL_HEADINGS.size:
-        raise DamagedCardError(
-            f"{what} is damaged in the compass log: its stored table is incomplete"
-        )
+        raise DamagedCardError(_said(_INCOMPLETE, what), what=what)
     try:
         now = np.array(card_seal(coefficients))
     except CompassError:
-        raise DamagedCardError(
-            f"{what} is damaged in the compass log: its coefficients describe no compass"
-        ) from None
+        raise DamagedCardError(_said(_NO_COMPASS, what), what=what) from None
     miss = np.abs(now - np.asarray(seal, dtype=float))
     worst = int(np.argmax(np.where(np.isfinite(miss), miss, np.inf)))
     if not math.isfinite(float(miss[worst])) or miss[worst] > _SEAL_MISS_DEG:
-        table = "compass" if worst < SEAL_HEADINGS.size else "magnetic"
+        missed = _COMPASS_MISSED if worst < SEAL_HEADINGS.size else _MAGNETIC_MISSED
         heading = float(SEAL_HEADINGS[worst % SEAL_HEADINGS.size])
         raise DamagedCardError(
-            f"{what} is damaged in the compass log: on {table} heading {heading:03.0f}° its "
-            f"coefficients give {now[worst]:+.2f}° where the card was issued with "
-            f"{float(seal[worst]):+.2f}°. It is not shown or printed; restore a backup "
-            "(File → Restore from backup) or import the card again"
+            _said(missed, what),
+            what=what,
+            heading=heading,
+            now=float(now[worst]),
+            sealed=float(seal[worst]),
         )
 
 
-def check_card(card: Card, what: str = "the card") -> None:
+def check_card(card: Card, what: str | None = None) -> None:
     """Everything a card must be before it is stored, shown or printed (InputError/DamagedCardError).
 
     The coefficients describe a compass that settles on every heading, λ is a
@@ -81,15 +150,20 @@ def check_card(card: Card, what: str = "the card") -> None:
     dates a card can have, and — for a stored card — the coefficients still
     give the tables it was issued with. (A card may be issued already expired:
     an update that left the compass out of tolerance keeps the old expiry.)
+    ``what`` names the card in the messages (``"the new card"``); None: "the card".
     """
     if card.damage:
-        raise DamagedCardError(
-            f"{what} is damaged in the compass log: {card.damage}. It is not shown or printed; "
-            "restore a backup (File → Restore from backup) or import the card again"
-        )
+        raise DamagedCardError(_said(_DAMAGED, what), what=what, damage=card.damage)
     DeviationModel(card.coefficients)  # UnstableCompassError for coefficients no compass has
-    for name, day in (("date", card.issued), ("valid until", card.valid_until)):
+    for name, day in (
+        (QT_TRANSLATE_NOOP("InputField", "date"), card.issued),
+        (QT_TRANSLATE_NOOP("InputField", "valid until"), card.valid_until),
+    ):
         if day is not None and not EARLIEST <= day <= LATEST:
-            raise InputError(name, f"{day.isoformat()} is not a date a card can have (1900–2100)")
+            raise InputError(
+                name,
+                QT_TRANSLATE_NOOP("InputError", "{date} is not a date a card can have (1900–2100)"),
+                date=day.isoformat(),
+            )
     if card.seal:
         check_seal(card.coefficients, card.seal, what)

@@ -40,6 +40,7 @@ from typing import Any
 
 from compass_gui.core.angles import wrap180, wrap360
 from compass_gui.core.errors import InputError
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP, format_text, number, translate
 from compass_gui.core.position import Position, format_position, format_utc
 
 __all__ = [
@@ -203,31 +204,45 @@ class BodyAzimuth:
         """How exact the time must be, in words: "10 s of clock error cost 0.03° here; …"."""
         cost = self.clock_error_cost_deg()
         per_minute = abs(self.rate_deg_per_s) * 60.0
-        text = f"{_CLOCK_SECONDS:g} s of clock error cost {_small(cost)} here"
-        text += f" (the azimuth moves {_small(per_minute)} a minute)"
+        values = {"seconds": _CLOCK_SECONDS, "cost": _small(cost), "rate": _small(per_minute)}
         if abs(self.rate_deg_per_s) > 0.0:
             seconds = _CLOCK_WARN_DEG / abs(self.rate_deg_per_s)
-            text += f"; for {_CLOCK_WARN_DEG:g}° the time must be right to {_duration(seconds)}"
-        return text
+            return format_text(
+                translate(
+                    "Celestial",
+                    "{seconds:g} s of clock error cost {cost} here (the azimuth moves {rate} a "
+                    "minute); for {limit:g}° the time must be right to {duration}",
+                ),
+                limit=_CLOCK_WARN_DEG,
+                duration=_duration(seconds),
+                **values,
+            )
+        return format_text(
+            translate(
+                "Celestial",
+                "{seconds:g} s of clock error cost {cost} here (the azimuth moves {rate} a minute)",
+            ),
+            **values,
+        )
 
 
 def _small(value_deg: float) -> str:
     """0.03°, 0.004°, or "less than 0.001°": two significant places are what a note needs."""
     if value_deg < 0.001:
-        return "less than 0.001°"
+        return format_text(translate("Celestial", "less than {least:.3f}°"), least=0.001)
     if value_deg < 0.01:
-        return f"{value_deg:.3f}°"
-    return f"{value_deg:.2f}°"
+        return f"{number(value_deg, '.3f')}°"
+    return f"{number(value_deg, '.2f')}°"
 
 
 def _duration(seconds: float) -> str:
     if seconds >= 3600.0:
-        return f"{seconds / 3600.0:.0f} h"
+        return format_text(translate("Celestial", "{hours:.0f} h"), hours=seconds / 3600.0)
     if seconds >= 120.0:
-        return f"{seconds / 60.0:.0f} min"
+        return format_text(translate("Celestial", "{minutes:.0f} min"), minutes=seconds / 60.0)
     if seconds >= 10.0:
-        return f"{seconds:.0f} s"
-    return f"{seconds:.1f} s"
+        return format_text(translate("Celestial", "{seconds:.0f} s"), seconds=seconds)
+    return format_text(translate("Celestial", "{seconds:.1f} s"), seconds=seconds)
 
 
 def resolve_body(name: str) -> str:
@@ -237,26 +252,59 @@ def resolve_body(name: str) -> str:
     ('sun', "Al Na'ir", 'Rigil Kentaurus')
     """
     if not isinstance(name, str) or not _key(name):
-        raise InputError("body", f"expected the name of a body, got {name!r}; {_accepted()}")
+        raise InputError(
+            _BODY,
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "expected the name of a body, got {name!r}; accepted: {bodies} (any case; "
+                "ephem's spellings too)",
+            ),
+            name=name,
+            bodies=_ACCEPTED,
+        )
     body = _BY_KEY.get(_key(name))
     if body is None:
-        raise InputError("body", f"{name!r} is not a body this program knows; {_accepted()}")
+        raise InputError(
+            _BODY,
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "{name!r} is not a body this program knows; accepted: {bodies} (any case; "
+                "ephem's spellings too)",
+            ),
+            name=name,
+            bodies=_ACCEPTED,
+        )
     return body
 
 
-def _accepted() -> str:
-    return "accepted: " + ", ".join(BODIES) + " (any case; ephem's spellings too)"
+_BODY = QT_TRANSLATE_NOOP("InputField", "body")
+_TIME = QT_TRANSLATE_NOOP("InputField", "time")
+_COMPASS_BEARING = QT_TRANSLATE_NOOP("InputField", "compass bearing")
+_VARIATION = QT_TRANSLATE_NOOP("InputField", "variation")
+_ACCEPTED = ", ".join(BODIES)
 
 
 def _checked_time(when: object) -> dt.datetime:
     if not isinstance(when, dt.datetime):
-        raise InputError("time", f"expected a date and time in UTC, got {when!r}")
+        raise InputError(
+            _TIME,
+            QT_TRANSLATE_NOOP("InputError", "expected a date and time in UTC, got {value!r}"),
+            value=when,
+        )
     if when.tzinfo is None or when.utcoffset() is None:
         # a local time taken for UTC is an hour or more off: 15° of hour angle an hour
-        raise InputError("time", f"{when.isoformat()} has no zone; give the time in UTC")
+        raise InputError(
+            _TIME,
+            QT_TRANSLATE_NOOP("InputError", "{time} has no zone; give the time in UTC"),
+            time=when.isoformat(),
+        )
     utc = when.astimezone(dt.UTC)
     if not 1900 <= utc.year <= 2100:
-        raise InputError("time", f"{utc.isoformat()} is outside 1900–2100")
+        raise InputError(
+            _TIME,
+            QT_TRANSLATE_NOOP("InputError", "{time} is outside 1900–2100"),
+            time=utc.isoformat(),
+        )
     return utc
 
 
@@ -312,65 +360,127 @@ def body_azimuth(body: str, when: dt.datetime, position: Position) -> BodyAzimut
     name = resolve_body(body)
     utc = _checked_time(when)
     if not isinstance(position, Position):
-        raise InputError("position", f"expected a Position, got {position!r}")
+        raise InputError(
+            QT_TRANSLATE_NOOP("InputField", "position"),
+            QT_TRANSLATE_NOOP("InputError", "expected a Position, got {value!r}"),
+            value=position,
+        )
     if abs(position.lat_deg) > _POLE_LIMIT_DEG:
         raise InputError(
-            "latitude",
-            f"{position.lat_deg:g}° is at a geographic pole, where every direction is south or "
-            "north: there is no true azimuth to take",
+            QT_TRANSLATE_NOOP("InputField", "latitude"),
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "{value:g}° is at a geographic pole, where every direction is south or north: "
+                "there is no true azimuth to take",
+            ),
+            value=position.lat_deg,
         )
     observer = _observer(position, utc)
     target = _ephem_body(name)
     target.compute(observer)
     azimuth = wrap360(math.degrees(float(target.az)))
     altitude = math.degrees(float(target.alt))
-    what = {"sun": "the sun", "polaris": "Polaris"}.get(name, name)
-    where = f"{format_position(position)} at {format_utc(utc)}"
+    sun = name == "sun"
+    what = "Polaris" if name == "polaris" else name  # a star's name, as the almanac writes it
     if altitude < ALTITUDE_LIMIT_DEG:
         raise InputError(
-            "body",
-            f"{what} is below the horizon from {where} (its centre at {altitude:.1f}°; a bearing "
-            f"needs it above {ALTITUDE_LIMIT_DEG:g}°): check the time (UTC, not the ship's "
-            "time), the date, the position and the body",
+            _BODY,
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "the sun is below the horizon from {position} at {time} (its centre at "
+                "{altitude:.1f}°; a bearing needs it above {limit:g}°): check the time (UTC, not "
+                "the ship's time), the date, the position and the body",
+            )
+            if sun
+            else QT_TRANSLATE_NOOP(
+                "InputError",
+                "{body} is below the horizon from {position} at {time} (its centre at "
+                "{altitude:.1f}°; a bearing needs it above {limit:g}°): check the time (UTC, not "
+                "the ship's time), the date, the position and the body",
+            ),
+            body=what,
+            position=format_position(position),
+            time=format_utc(utc),
+            altitude=altitude,
+            limit=ALTITUDE_LIMIT_DEG,
         )
     before = _azimuth_at(name, position, utc - dt.timedelta(seconds=_RATE_STEP_S))
     after = _azimuth_at(name, position, utc + dt.timedelta(seconds=_RATE_STEP_S))
     rate = wrap180(after - before) / (2.0 * _RATE_STEP_S)
     warnings: list[str] = []
     if altitude > ALTITUDE_HIGH_DEG:
+        high = (
+            translate(
+                "Celestial",
+                "the sun is {altitude:.1f}° high (above {limit:g}°): its azimuth changes fast "
+                "({rate:.2f}° a minute) and a bearing this high is hard to take (a tilt of the "
+                "azimuth circle errs by about its tilt × tan of the altitude); take it lower if "
+                "you can",
+            )
+            if sun
+            else translate(
+                "Celestial",
+                "{body} is {altitude:.1f}° high (above {limit:g}°): its azimuth changes fast "
+                "({rate:.2f}° a minute) and a bearing this high is hard to take (a tilt of the "
+                "azimuth circle errs by about its tilt × tan of the altitude); take it lower if "
+                "you can",
+            )
+        )
         warnings.append(
-            f"{what} is {altitude:.1f}° high (above {ALTITUDE_HIGH_DEG:g}°): its azimuth changes "
-            f"fast ({abs(rate) * 60.0:.2f}° a minute) and a bearing this high is hard to take "
-            "(a tilt of the azimuth circle errs by about its tilt × tan of the altitude); take "
-            "it lower if you can"
+            format_text(
+                high, body=what, altitude=altitude, limit=ALTITUDE_HIGH_DEG, rate=abs(rate) * 60.0
+            )
         )
     cost = abs(rate) * _CLOCK_SECONDS
     if cost > _CLOCK_WARN_DEG:
         warnings.append(
-            f"the azimuth changes fast: {_CLOCK_SECONDS:g} s of clock error cost {cost:.2f}° "
-            "here; take the time to the second"
+            format_text(
+                translate(
+                    "Celestial",
+                    "the azimuth changes fast: {seconds:g} s of clock error cost {cost:.2f}° "
+                    "here; take the time to the second",
+                ),
+                seconds=_CLOCK_SECONDS,
+                cost=cost,
+            )
         )
     amplitude: float | None = None
     if name == "sun" and altitude <= AMPLITUDE_ALTITUDE_DEG:
         hour_angle = math.degrees(float(observer.sidereal_time()) - float(target.g_ra))
         amplitude = _amplitude(math.degrees(float(target.g_dec)), position.lat_deg, hour_angle)
         if amplitude is None:
-            warnings.append("the sun neither rises nor sets here today: no amplitude")
+            warnings.append(
+                translate("Celestial", "the sun neither rises nor sets here today: no amplitude")
+            )
         else:
             warnings.append(
-                f"the amplitude gives {amplitude:05.1f}°, {wrap180(amplitude - azimuth):+.1f}° "
-                "from the time azimuth: sin A = sin δ / cos φ holds only with the sun's centre "
-                "on the celestial horizon; with its centre on the visible horizon it errs about "
-                "0.4° at 30° latitude, 1° at 50°, up to 2° at 60°. Use the time azimuth"
+                format_text(
+                    translate(
+                        "Celestial",
+                        "the amplitude gives {amplitude:05.1f}°, {offset:+.1f}° from the time "
+                        "azimuth: sin A = sin δ / cos φ holds only with the sun's centre on the "
+                        "celestial horizon; with its centre on the visible horizon it errs about "
+                        "0.4° at 30° latitude, 1° at 50°, up to 2° at 60°. Use the time azimuth",
+                    ),
+                    amplitude=amplitude,
+                    offset=wrap180(amplitude - azimuth),
+                )
             )
-    if name != "sun":
-        sun = _ephem_body("sun")
-        sun.compute(observer)
-        sun_altitude = math.degrees(float(sun.alt))
+    if not sun:
+        the_sun = _ephem_body("sun")
+        the_sun.compute(observer)
+        sun_altitude = math.degrees(float(the_sun.alt))
         if sun_altitude > 0.0:
             warnings.append(
-                f"the sun is up ({sun_altitude:.0f}° high): {what} can hardly be seen now; "
-                "check the time (UTC) and the body"
+                format_text(
+                    translate(
+                        "Celestial",
+                        "the sun is up ({altitude:.0f}° high): {body} can hardly be seen now; "
+                        "check the time (UTC) and the body",
+                    ),
+                    altitude=sun_altitude,
+                    body=what,
+                )
             )
     return BodyAzimuth(
         body=name,
@@ -386,7 +496,11 @@ def body_azimuth(body: str, when: dt.datetime, position: Position) -> BodyAzimut
 
 def _finite(value: object, field: str) -> float:
     if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
-        raise InputError(field, f"expected a finite number, got {value!r}")
+        raise InputError(
+            field,
+            QT_TRANSLATE_NOOP("InputError", "expected a finite number, got {value!r}"),
+            value=value,
+        )
     return float(value)
 
 
@@ -400,20 +514,38 @@ def compass_error(
     leading line's (:func:`compass_gui.core.reductions.from_celestial`).
     """
     if not isinstance(azimuth, BodyAzimuth):
-        raise InputError("azimuth", f"expected a BodyAzimuth, got {azimuth!r}")
-    bearing = _finite(compass_bearing_deg, "compass bearing")
+        raise InputError(
+            QT_TRANSLATE_NOOP("InputField", "azimuth"),
+            QT_TRANSLATE_NOOP("InputError", "expected a BodyAzimuth, got {value!r}"),
+            value=azimuth,
+        )
+    bearing = _finite(compass_bearing_deg, _COMPASS_BEARING)
     if not 0.0 <= bearing <= 360.0:
-        raise InputError("compass bearing", f"{bearing:g}° is outside 0–360")
-    variation = _finite(variation_deg, "variation")
+        raise InputError(
+            _COMPASS_BEARING,
+            QT_TRANSLATE_NOOP("InputError", "{value:g}° is outside 0–360"),
+            value=bearing,
+        )
+    variation = _finite(variation_deg, _VARIATION)
     if abs(variation) > 180.0:
-        raise InputError("variation", f"{variation:g}° is beyond ±180°")
+        raise InputError(
+            _VARIATION,
+            QT_TRANSLATE_NOOP("InputError", "{value:g}° is beyond ±180°"),
+            value=variation,
+        )
     error = wrap180(azimuth.azimuth_deg - wrap360(bearing))
     deviation = wrap180(error - variation)
     if abs(deviation) > _PLAUSIBLE_DEG:
         raise InputError(
-            "compass bearing",
-            f"{bearing:g}° against a true azimuth of {azimuth.azimuth_deg:.1f}° gives a "
-            f"deviation of {deviation:+.1f}°, which no compass has; check the bearing, the body, "
-            "the time and the sign of the variation",
+            _COMPASS_BEARING,
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "{bearing:g}° against a true azimuth of {azimuth:.1f}° gives a deviation of "
+                "{deviation:+.1f}°, which no compass has; check the bearing, the body, the time "
+                "and the sign of the variation",
+            ),
+            bearing=bearing,
+            azimuth=azimuth.azimuth_deg,
+            deviation=deviation,
         )
     return error + 0.0, deviation + 0.0

@@ -20,6 +20,7 @@ from dataclasses import dataclass, fields
 import numpy as np
 
 from compass_gui.core.errors import InputError
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP
 
 __all__ = [
     "COEFFICIENT_NAMES",
@@ -46,7 +47,13 @@ def _check_finite(owner: object) -> None:
             or not isinstance(value, int | float)
             or not math.isfinite(value)
         ):
-            raise InputError(item.name, f"coefficient must be a finite number, got {value!r}")
+            raise InputError(
+                item.name,
+                QT_TRANSLATE_NOOP(
+                    "InputError", "coefficient must be a finite number, got {value!r}"
+                ),
+                value=value,
+            )
 
 
 @dataclass(frozen=True)
@@ -170,7 +177,10 @@ def classical_eight(deviations_deg: Sequence[float]) -> ApproximateCoefficients:
     """
     values = np.asarray(deviations_deg, dtype=float)
     if values.shape != (8,):
-        raise InputError("deviations", "the classical formulas need exactly eight deviations")
+        raise InputError(
+            QT_TRANSLATE_NOOP("InputField", "deviations"),
+            QT_TRANSLATE_NOOP("InputError", "the classical formulas need exactly eight deviations"),
+        )
     z = np.radians(np.asarray(EIGHT_HEADINGS))
     return ApproximateCoefficients(
         float(values.sum() / 8.0),
@@ -200,7 +210,10 @@ def exact_from_poisson(
     """
     lam = 1.0 + (a + e) / 2.0
     if lam <= 0.0 or H <= 0.0:
-        raise InputError("poisson", "λ = 1 + (a + e)/2 and H must be positive")
+        raise InputError(
+            QT_TRANSLATE_NOOP("InputField", "poisson"),
+            QT_TRANSLATE_NOOP("InputError", "λ = 1 + (a + e)/2 and H must be positive"),
+        )
     coefficients = ExactCoefficients(
         A=(d - b) / (2 * lam),
         B=(P + c * Z) / (lam * H),

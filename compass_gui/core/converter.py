@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 from compass_gui.core.angles import wrap360
 from compass_gui.core.errors import InputError
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP
 from compass_gui.core.model import DeviationModel
 
 __all__ = ["Headings", "convert"]
@@ -41,9 +42,17 @@ def convert(
     """All three headings from the one given (exactly one of compass, magnetic, true)."""
     given = [value for value in (compass, magnetic, true) if value is not None]
     if len(given) != 1:
-        raise InputError("heading", "give exactly one of the compass, magnetic or true heading")
+        raise InputError(
+            QT_TRANSLATE_NOOP("InputField", "heading"),
+            QT_TRANSLATE_NOOP(
+                "InputError", "give exactly one of the compass, magnetic or true heading"
+            ),
+        )
     if not math.isfinite(variation_deg) or abs(variation_deg) > 180.0:
-        raise InputError("variation", "must be a finite angle within ±180°")
+        raise InputError(
+            QT_TRANSLATE_NOOP("InputField", "variation"),
+            QT_TRANSLATE_NOOP("InputError", "must be a finite angle within ±180°"),
+        )
     if compass is not None:
         deviation = float(model.deviation_by_compass(compass)[0])
         magnetic_value = wrap360(compass + deviation)

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 from compass_gui.core.angles import wrap360
 from compass_gui.core.coefficients import harmonic_deviation, harmonic_term
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP, format_text, translate
 
 __all__ = [
     "CORRECTOR_NAMES",
@@ -47,16 +48,52 @@ class Advice:
         return abs(self.change_deg) < 0.05
 
     def describe(self) -> str:
-        """The advice in plain English (the application shows a translated form)."""
-        amount = f"{abs(self.change_deg):.1f}°"
-        verb = "reduce" if self.change_deg < 0 else "increase"
+        """The advice in plain words, in the installed language."""
+        reduce = self.change_deg < 0
         if self.coefficient == "D":
-            return f"{verb} D by {amount}: move the spheres {self.spheres} the compass"
-        return (
-            f"{verb} {self.coefficient} by {amount}: strengthen the {self.corrector} laid red end "
-            f"{self.strengthen} (raise them or add one), or weaken those laid red end {self.weaken}; "
-            f"on a corrector with a scale in degrees, {'lower' if self.change_deg < 0 else 'raise'} its reading by {amount}"
-        )
+            key = "D-" if reduce else "D+"
+        else:
+            key = f"{self.coefficient}{'-' if reduce else '+'}"
+        template = _ADVICE.get(key)
+        if template is None:  # a coefficient without a corrector: never made by advice()
+            return f"{self.coefficient} {self.change_deg:+.1f}°"
+        return format_text(translate("Correctors", template), amount=abs(self.change_deg))
+
+
+# Whole sentences, one for each corrector and way (a sentence made of pieces cannot be
+# translated): which red ends to strengthen or weaken follows from the coefficient and the sign.
+_ADVICE = {
+    "B-": QT_TRANSLATE_NOOP(
+        "Correctors",
+        "reduce B by {amount:.1f}°: strengthen the fore-and-aft magnets laid red end forward "
+        "(raise them or add one), or weaken those laid red end aft; on a corrector with a scale "
+        "in degrees, lower its reading by {amount:.1f}°",
+    ),
+    "B+": QT_TRANSLATE_NOOP(
+        "Correctors",
+        "increase B by {amount:.1f}°: strengthen the fore-and-aft magnets laid red end aft "
+        "(raise them or add one), or weaken those laid red end forward; on a corrector with a "
+        "scale in degrees, raise its reading by {amount:.1f}°",
+    ),
+    "C-": QT_TRANSLATE_NOOP(
+        "Correctors",
+        "reduce C by {amount:.1f}°: strengthen the athwartship magnets laid red end starboard "
+        "(raise them or add one), or weaken those laid red end port; on a corrector with a scale "
+        "in degrees, lower its reading by {amount:.1f}°",
+    ),
+    "C+": QT_TRANSLATE_NOOP(
+        "Correctors",
+        "increase C by {amount:.1f}°: strengthen the athwartship magnets laid red end port "
+        "(raise them or add one), or weaken those laid red end starboard; on a corrector with a "
+        "scale in degrees, raise its reading by {amount:.1f}°",
+    ),
+    "D-": QT_TRANSLATE_NOOP(
+        "Correctors", "reduce D by {amount:.1f}°: move the spheres closer to the compass"
+    ),
+    "D+": QT_TRANSLATE_NOOP(
+        "Correctors", "increase D by {amount:.1f}°: move the spheres away from the compass"
+    ),
+}
 
 
 def advice(coefficient: str, change_deg: float) -> Advice:

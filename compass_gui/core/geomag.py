@@ -42,6 +42,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from compass_gui.core.errors import InputError
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP, format_text, translate
 from compass_gui.core.position import Position
 
 __all__ = ["EarthField", "decimal_year", "earth_field"]
@@ -61,6 +62,9 @@ _CAUTION_NT = 6000.0
 # The WMM2025 error model (report, Table 5): σ_D = √(0.26² + (5417/H)²) degrees, H in nT.
 _SIGMA_D_FLOOR_DEG = 0.26
 _SIGMA_D_H_NT = 5417.0
+_DATE = QT_TRANSLATE_NOOP("InputField", "date")
+_HEIGHT = QT_TRANSLATE_NOOP("InputField", "height")
+_OUTSIDE_YEARS = QT_TRANSLATE_NOOP("InputError", "{date} is outside 1900–2100")
 
 
 @dataclass(frozen=True)
@@ -112,14 +116,18 @@ def decimal_year(when: dt.date | dt.datetime) -> float:
     """
     if isinstance(when, dt.datetime):
         if not int(_EARLIEST_YEAR) <= when.year < int(_END_YEAR):  # before astimezone can overflow
-            raise InputError("date", f"{when} is outside 1900–2100")
+            raise InputError(_DATE, _OUTSIDE_YEARS, date=str(when))
         moment = when.astimezone(dt.UTC).replace(tzinfo=None) if when.tzinfo else when
     elif isinstance(when, dt.date):
         moment = dt.datetime(when.year, when.month, when.day)
     else:
-        raise InputError("date", f"expected a date like 2026-12-14, got {when!r}")
+        raise InputError(
+            _DATE,
+            QT_TRANSLATE_NOOP("InputError", "expected a date like 2026-12-14, got {value!r}"),
+            value=when,
+        )
     if not int(_EARLIEST_YEAR) <= moment.year < int(_END_YEAR):
-        raise InputError("date", f"{when} is outside 1900–2100")
+        raise InputError(_DATE, _OUTSIDE_YEARS, date=str(when))
     start = dt.datetime(moment.year, 1, 1)
     # The length of that year: 365 or 366 days (2100 is not a leap year; the next January exists).
     length = dt.datetime(moment.year + 1, 1, 1) - start
@@ -175,30 +183,53 @@ def _year_of(when: object) -> float:
         return decimal_year(when)
     if isinstance(when, bool) or not isinstance(when, int | float):
         raise InputError(
-            "date", f"expected a date, a time or a decimal year like 2026.95, got {when!r}"
+            _DATE,
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "expected a date, a time or a decimal year like 2026.95, got {value!r}",
+            ),
+            value=when,
         )
     year = float(when)
     if not (math.isfinite(year) and _EARLIEST_YEAR <= year < _END_YEAR):
-        raise InputError("year", f"{when!r} is not a decimal year in 1900–2100, like 2026.95")
+        raise InputError(
+            QT_TRANSLATE_NOOP("InputField", "year"),
+            QT_TRANSLATE_NOOP(
+                "InputError", "{value!r} is not a decimal year in 1900–2100, like 2026.95"
+            ),
+            value=when,
+        )
     return year
 
 
 def _height_of(height_km: object) -> float:
     if isinstance(height_km, bool) or not isinstance(height_km, int | float):
-        raise InputError("height", f"expected a height in km like 0.0, got {height_km!r}")
+        raise InputError(
+            _HEIGHT,
+            QT_TRANSLATE_NOOP("InputError", "expected a height in km like 0.0, got {value!r}"),
+            value=height_km,
+        )
     height = float(height_km)
     if not (math.isfinite(height) and _LOWEST_KM <= height <= _HIGHEST_KM):
         raise InputError(
-            "height",
-            f"{height_km!r} km is outside the model's heights, −1 km to 850 km above the "
-            "ellipsoid; a ship is at 0",
+            _HEIGHT,
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "{value!r} km is outside the model's heights, −1 km to 850 km above the "
+                "ellipsoid; a ship is at 0",
+            ),
+            value=height_km,
         )
     return height
 
 
 def _check_position(position: object) -> Position:
     if not isinstance(position, Position):
-        raise InputError("position", f"expected a Position, got {position!r}")
+        raise InputError(
+            QT_TRANSLATE_NOOP("InputField", "position"),
+            QT_TRANSLATE_NOOP("InputError", "expected a Position, got {value!r}"),
+            value=position,
+        )
     # A Position checks itself when made; checked again because nothing non-finite may reach
     # pygeomag (its arithmetic carries a NaN through to the result rather than refusing it).
     Position(position.lat_deg, position.lon_deg)
@@ -215,37 +246,66 @@ def _declination_sigma(h_nt: float) -> float:
 def _span(years: float) -> str:
     """``2.5 years`` or, under a year, ``12 days`` (a date just past the end is not "0.0 years")."""
     if years >= 1.0:
-        return f"{years:.1f} years"
+        return format_text(translate("Geomag", "{years:.1f} years"), years=years)
     days = max(1, round(years * 365.25))
-    return f"{days} day" + ("s" if days > 1 else "")
+    return translate("Geomag", "%n day(s)", None, days)
 
 
 def _warnings(year: float, h_nt: float, blackout: bool, caution: bool, sigma: float) -> list[str]:
     warnings = []
     if blackout:
         warnings.append(
-            f"H is {h_nt:.0f} nT, under {_BLACKOUT_NT:.0f} nT: the blackout zone around the "
-            "magnetic pole; the compass is unreliable here; the model's declination is not to be "
-            "trusted"
+            format_text(
+                translate(
+                    "Geomag",
+                    "H is {h:.0f} nT, under {limit:.0f} nT: the blackout zone around the magnetic "
+                    "pole; the compass is unreliable here; the model's declination is not to be "
+                    "trusted",
+                ),
+                h=h_nt,
+                limit=_BLACKOUT_NT,
+            )
         )
     elif caution:
         warnings.append(
-            f"H is {h_nt:.0f} nT, under {_CAUTION_NT:.0f} nT: the caution zone around the "
-            f"magnetic pole; the compass is sluggish and the model's declination uncertain "
-            f"(± {sigma:.1f}°); check it against observations"
+            format_text(
+                translate(
+                    "Geomag",
+                    "H is {h:.0f} nT, under {limit:.0f} nT: the caution zone around the magnetic "
+                    "pole; the compass is sluggish and the model's declination uncertain "
+                    "(± {sigma:.1f}°); check it against observations",
+                ),
+                h=h_nt,
+                limit=_CAUTION_NT,
+                sigma=sigma,
+            )
         )
+    years = {"model": _MODEL, "start": _VALID_FROM, "end": _VALID_UNTIL, "year": year}
     if year < _VALID_FROM:
         warnings.append(
-            f"{year:.2f} is {_span(_VALID_FROM - year)} before {_MODEL} begins (it is valid "
-            f"{_VALID_FROM:.1f}–{_VALID_UNTIL:.1f}): its change with time is run backwards and "
-            "the values may be off by degrees; take the variation from a chart or a model of "
-            "that date"
+            format_text(
+                translate(
+                    "Geomag",
+                    "{year:.2f} is {span} before {model} begins (it is valid {start:.1f}–"
+                    "{end:.1f}): its change with time is run backwards and the values may be off "
+                    "by degrees; take the variation from a chart or a model of that date",
+                ),
+                span=_span(_VALID_FROM - year),
+                **years,
+            )
         )
     elif year > _VALID_UNTIL:
         warnings.append(
-            f"{year:.2f} is {_span(year - _VALID_UNTIL)} after {_MODEL} ends (it is valid "
-            f"{_VALID_FROM:.1f}–{_VALID_UNTIL:.1f}): its change with time is extrapolated and "
-            "the error grows every year; use the model that replaces it"
+            format_text(
+                translate(
+                    "Geomag",
+                    "{year:.2f} is {span} after {model} ends (it is valid {start:.1f}–{end:.1f}): "
+                    "its change with time is extrapolated and the error grows every year; use the "
+                    "model that replaces it",
+                ),
+                span=_span(year - _VALID_UNTIL),
+                **years,
+            )
         )
     return warnings
 

@@ -22,32 +22,44 @@ from __future__ import annotations
 
 import re
 import string
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 from numbers import Integral, Real
-from typing import Any
+from typing import Any, Protocol
 
 __all__ = [
     "QT_TRANSLATE_NOOP",
+    "Translator",
     "decimal_separator",
     "english",
+    "english_plural",
     "format_text",
     "install",
     "number",
     "translate",
 ]
 
-# (context, source text, disambiguation, n) -> the translation, as QCoreApplication.translate
-Translator = Callable[[str, str, str | None, int], str]
 
-_PLURAL_S = re.compile(r"\(s\)")
+class Translator(Protocol):
+    """(context, source text, disambiguation, n) -> the translation, as QCoreApplication.translate."""
+
+    def __call__(
+        self, context: str, text: str, disambiguation: str | None = None, n: int = -1, /
+    ) -> str: ...
+
+
+_PLURAL = re.compile(r"\((e?s)\)")
+
+
+def english_plural(text: str, n: int) -> str:
+    """``check(s)``, ``compass(es)``: the English singular when ``n == 1``, else the plural."""
+    return _PLURAL.sub(lambda m: "" if n == 1 else m.group(1), text)
 
 
 def english(context: str, text: str, disambiguation: str | None = None, n: int = -1) -> str:
-    """The text as written, with ``%n`` replaced and ``(s)`` made plural when ``n != 1``."""
+    """The text as written, with ``%n`` replaced and ``(s)``/``(es)`` made plural when ``n != 1``."""
     if n < 0:
         return text
-    text = text.replace("%n", str(n))
-    return _PLURAL_S.sub("" if n == 1 else "s", text)
+    return english_plural(text.replace("%n", str(n)), n)
 
 
 _translator: Translator = english

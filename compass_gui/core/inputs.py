@@ -14,13 +14,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from compass_gui.core.accuracy import InstrumentErrors
-from compass_gui.core.angles import format_heading
+from compass_gui.core.angles import format_heading, heading_value
 from compass_gui.core.coefficients import (
     COEFFICIENT_NAMES,
     ApproximateCoefficients,
     ExactCoefficients,
 )
 from compass_gui.core.errors import CompassError, InputError
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP
 from compass_gui.core.json_fields import Field
 from compass_gui.core.model import DeviationModel
 from compass_gui.core.shielding import ShoreReading, shore_reading
@@ -54,8 +55,13 @@ def _coefficient_values(field: Field) -> dict[str, float]:
         value = sub.number("2.5")
         if abs(value) > MAX_COEFFICIENT_DEG:
             raise sub.error(
-                f"{value:g}° is not a deviation coefficient (they lie within ±{MAX_COEFFICIENT_DEG:g}°); "
-                "write degrees, like 2.5"
+                QT_TRANSLATE_NOOP(
+                    "InputError",
+                    "{value:g}° is not a deviation coefficient (they lie within ±{limit:g}°); "
+                    "write degrees, like 2.5",
+                ),
+                value=value,
+                limit=MAX_COEFFICIENT_DEG,
             )
         values[name] = value
     return values
@@ -75,9 +81,16 @@ def read_lambda(field: Field) -> float:
     """λ, the shielding coefficient: a number in (0, 2), near 0.7–1.0 aboard real ships."""
     value = field.number("0.87")
     if value <= 0.0:
-        raise field.error(f"λ must be positive, got {value:g}")
+        raise field.error(
+            QT_TRANSLATE_NOOP("InputError", "λ must be positive, got {value:g}"), value=value
+        )
     if value >= 2.0:
-        raise field.error(f"λ = {value:g} is not a shielding coefficient (they lie near 0.7–1.0)")
+        raise field.error(
+            QT_TRANSLATE_NOOP(
+                "InputError", "λ = {value:g} is not a shielding coefficient (they lie near 0.7–1.0)"
+            ),
+            value=value,
+        )
     return value
 
 
@@ -92,7 +105,13 @@ def read_force(field: Field, example: str = "41.5") -> float:
     value = field.positive(example)
     if value > MAX_FORCE:
         raise field.error(
-            f"{value:g} is not a deflector reading (at most {MAX_FORCE:g}); write it like {example}"
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "{value:g} is not a deflector reading (at most {limit:g}); write it like {example}",
+            ),
+            value=value,
+            limit=MAX_FORCE,
+            example=example,
         )
     return value
 
@@ -127,12 +146,16 @@ def read_model(doc: Field) -> DeviationModel:
             except InputError:
                 raise
             except CompassError as error:
-                raise table.error(str(error)) from None
+                raise table.error(error.template, **error.values) from None
     except InputError:
         raise
     except CompassError as error:
-        raise doc.error(str(error)) from None
-    raise doc.error('needs "coefficients" (or an old card\'s "harmonics" or "table")')
+        raise doc.error(error.template, **error.values) from None
+    raise doc.error(
+        QT_TRANSLATE_NOOP(
+            "InputError", 'needs "coefficients" (or an old card\'s "harmonics" or "table")'
+        )
+    )
 
 
 def read_table(field: Field) -> list[Observation]:
@@ -146,8 +169,14 @@ def _check_harmonics(field: Field, model: DeviationModel) -> None:
     for name in COEFFICIENT_NAMES:
         if abs(given[name] - computed[name]) > HARMONICS_AGREEMENT_DEG:
             raise field[name].error(
-                f"{given[name]:+.3f}° contradicts the coefficients, whose harmonic {name} is "
-                f"{computed[name]:+.3f}°; give one of them, or export the card again"
+                QT_TRANSLATE_NOOP(
+                    "InputError",
+                    "{given:+.3f}° contradicts the coefficients, whose harmonic {name} is "
+                    "{computed:+.3f}°; give one of them, or export the card again",
+                ),
+                given=given[name],
+                name=name,
+                computed=computed[name],
             )
 
 
@@ -159,8 +188,14 @@ def _check_table(field: Field, model: DeviationModel) -> None:
         if abs(row.deviation_deg - value) > TABLE_AGREEMENT_DEG:
             raise InputError(
                 f"{field.path}[{index}].deviation",
-                f"{row.deviation_deg:+.2f}° on {format_heading(row.compass_deg)} contradicts the "
-                f"coefficients, which give {value:+.2f}° there; give one of them",
+                QT_TRANSLATE_NOOP(
+                    "InputError",
+                    "{deviation:+.2f}° on {heading:05.1f}° contradicts the "
+                    "coefficients, which give {computed:+.2f}° there; give one of them",
+                ),
+                deviation=row.deviation_deg,
+                heading=heading_value(row.compass_deg),
+                computed=value,
             )
 
 
@@ -203,7 +238,7 @@ def read_observations(field: Field, *, deviation: bool, force: bool) -> list[Obs
         reading = read_force(item["force"]) if force or item.has("force") else None
         observations.append(Observation(compass, dev, reading))
     if not observations:
-        raise field.error("has no observations")
+        raise field.error(QT_TRANSLATE_NOOP("InputError", "has no observations"))
     return observations
 
 
@@ -218,7 +253,10 @@ def read_shore_values(field: Field) -> list[float]:
         values = [read_force(item, "42.0") for item in field.items()]
         if not values:
             raise field.error(
-                "needs at least one reading of the deflector ashore, like [44.5, 44.3]"
+                QT_TRANSLATE_NOOP(
+                    "InputError",
+                    "needs at least one reading of the deflector ashore, like [44.5, 44.3]",
+                )
             )
         return values
     return [read_force(field, "42.0")]
@@ -243,13 +281,25 @@ def read_instrument_errors(field: Field | None) -> InstrumentErrors:
             continue
         number = sub.number("0.01")
         if number < 0.0:
-            raise sub.error(f"an error must be ≥ 0, got {number:g}")
+            raise sub.error(
+                QT_TRANSLATE_NOOP("InputError", "an error must be ≥ 0, got {value:g}"), value=number
+            )
         if attribute == "deviation_deg" and number > MAX_DEVIATION_SIGMA_DEG:
             raise sub.error(
-                f"{number:g}° is not the error of a deviation reading (at most "
-                f"{MAX_DEVIATION_SIGMA_DEG:g}°); write it like 0.5"
+                QT_TRANSLATE_NOOP(
+                    "InputError",
+                    "{value:g}° is not the error of a deviation reading (at most "
+                    "{limit:g}°); write it like 0.5",
+                ),
+                value=number,
+                limit=MAX_DEVIATION_SIGMA_DEG,
             )
         if attribute != "deviation_deg" and number >= 0.5:
-            raise sub.error(f"{number:g} is not a relative error (write 1 % as 0.01)")
+            raise sub.error(
+                QT_TRANSLATE_NOOP(
+                    "InputError", "{value:g} is not a relative error (write 1 % as 0.01)"
+                ),
+                value=number,
+            )
         read[attribute] = number
     return InstrumentErrors(**read)

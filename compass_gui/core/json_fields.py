@@ -15,6 +15,7 @@ from typing import Any
 
 from compass_gui.core.angles import parse_deviation, parse_heading
 from compass_gui.core.errors import InputError
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP, format_text, translate
 
 __all__ = ["Field", "describe_kind", "loads", "short_repr"]
 
@@ -51,14 +52,32 @@ def _parse_int(text: str) -> int | _LongInteger:
     return int(text)
 
 
+_TOO_MANY_DIGITS = QT_TRANSLATE_NOOP(
+    "InputError", "a number of {digits} digits is far too large; check the value"
+)
+
+
 def _check_values(value: Any) -> None:
     """Refuse a duplicate key, an overflowing number or a too long integer anywhere, at its path."""
     stack: list[tuple[Any, str]] = [(value, "")]
     while stack:
         item, path = stack.pop()
         if isinstance(item, _Duplicate):
+            if not path:
+                raise InputError(
+                    "",
+                    QT_TRANSLATE_NOOP(
+                        "InputError", "duplicate key {key!r} in the document; give each key once"
+                    ),
+                    key=item.key,
+                )
             raise InputError(
-                "", f"duplicate key {item.key!r} in {path or 'the document'}; give each key once"
+                "",
+                QT_TRANSLATE_NOOP(
+                    "InputError", "duplicate key {key!r} in {path}; give each key once"
+                ),
+                key=item.key,
+                path=path,
             )
         if isinstance(item, dict):
             for key, child in item.items():
@@ -67,16 +86,16 @@ def _check_values(value: Any) -> None:
             for index, child in enumerate(item):
                 stack.append((child, f"{path}[{index}]"))
         elif isinstance(item, _LongInteger):
+            raise InputError(path, _TOO_MANY_DIGITS, digits=len(item.lstrip("-")))
+        elif isinstance(item, float) and not math.isfinite(item):
             raise InputError(
                 path,
-                f"a number of {len(item.lstrip('-'))} digits is far too large; check the value",
+                QT_TRANSLATE_NOOP(
+                    "InputError", "the number is too large to be represented; check the value"
+                ),
             )
-        elif isinstance(item, float) and not math.isfinite(item):
-            raise InputError(path, "the number is too large to be represented; check the value")
         elif isinstance(item, int) and not isinstance(item, bool) and abs(item) > 1e300:
-            raise InputError(
-                path, f"a number of {len(str(abs(item)))} digits is far too large; check the value"
-            )
+            raise InputError(path, _TOO_MANY_DIGITS, digits=len(str(abs(item))))
 
 
 def loads(text: str | bytes) -> Any:
@@ -87,25 +106,41 @@ def loads(text: str | bytes) -> Any:
     """
 
     def refuse(constant: str) -> None:
-        raise InputError("", f"{constant} is not a number; write a finite number")
+        raise InputError(
+            "",
+            QT_TRANSLATE_NOOP("InputError", "{constant} is not a number; write a finite number"),
+            constant=constant,
+        )
 
     if isinstance(text, bytes):
         try:
             text = text.decode("utf-8-sig")
         except UnicodeDecodeError:
-            raise InputError("", "the file is not text (UTF-8 JSON expected)") from None
+            raise InputError(
+                "", QT_TRANSLATE_NOOP("InputError", "the file is not text (UTF-8 JSON expected)")
+            ) from None
     try:
         value = json.loads(
             text, parse_constant=refuse, parse_int=_parse_int, object_pairs_hook=_object_pairs
         )
     except json.JSONDecodeError as error:
         raise InputError(
-            "", f"not valid JSON: {error.msg} at line {error.lineno}, column {error.colno}"
+            "",
+            QT_TRANSLATE_NOOP(
+                "InputError", "not valid JSON: {reason} at line {line}, column {column}"
+            ),
+            reason=error.msg,
+            line=error.lineno,
+            column=error.colno,
         ) from None
     except RecursionError:
-        raise InputError("", "the JSON is nested too deeply") from None
+        raise InputError(
+            "", QT_TRANSLATE_NOOP("InputError", "the JSON is nested too deeply")
+        ) from None
     except (ValueError, OverflowError) as error:  # e.g. a number json cannot convert
-        raise InputError("", f"not valid JSON: {error}") from None
+        raise InputError(
+            "", QT_TRANSLATE_NOOP("InputError", "not valid JSON: {reason}"), reason=str(error)
+        ) from None
     _check_values(value)
     return value
 
@@ -124,12 +159,18 @@ class Field:
             return f"{self.path}[{key}]"
         return f"{self.path}.{key}" if self.path else key
 
-    def error(self, message: str) -> InputError:
-        return InputError(self.path or "document", message)
+    def error(self, message: str, /, **values: object) -> InputError:
+        """An InputError at this value's path: ``message`` a template marked for translation."""
+        return InputError(
+            self.path or QT_TRANSLATE_NOOP("InputField", "document"), message, **values
+        )
 
     def _object(self) -> dict[str, Any]:
         if not isinstance(self.value, dict):
-            raise self.error(f"expected an object {{…}}, got {describe_kind(self.value)}")
+            raise self.error(
+                QT_TRANSLATE_NOOP("InputError", "expected an object {{…}}, got {kind}"),
+                kind=describe_kind(self.value),
+            )
         return self.value
 
     def has(self, key: str) -> bool:
@@ -138,7 +179,7 @@ class Field:
     def __getitem__(self, key: str) -> Field:
         data = self._object()
         if key not in data or data[key] is None:
-            raise InputError(self._child_path(key), "is missing")
+            raise InputError(self._child_path(key), QT_TRANSLATE_NOOP("InputError", "is missing"))
         return Field(data[key], self._child_path(key))
 
     def get(self, key: str) -> Field | None:
@@ -146,7 +187,10 @@ class Field:
 
     def items(self) -> Iterator[Field]:
         if not isinstance(self.value, list):
-            raise self.error(f"expected a list […], got {describe_kind(self.value)}")
+            raise self.error(
+                QT_TRANSLATE_NOOP("InputError", "expected a list […], got {kind}"),
+                kind=describe_kind(self.value),
+            )
         for index, item in enumerate(self.value):
             yield Field(item, self._child_path(index))
 
@@ -157,28 +201,54 @@ class Field:
                 value = float(value.strip().replace(",", "."))
             except ValueError:
                 raise self.error(
-                    f"expected a number like {example}, got {short_repr(self.value)}"
+                    QT_TRANSLATE_NOOP("InputError", "expected a number like {example}, got {kind}"),
+                    example=example,
+                    kind=short_repr(self.value),
                 ) from None
         if isinstance(value, bool) or not isinstance(value, int | float):
-            raise self.error(f"expected a number like {example}, got {describe_kind(self.value)}")
+            raise self.error(
+                QT_TRANSLATE_NOOP("InputError", "expected a number like {example}, got {kind}"),
+                example=example,
+                kind=describe_kind(self.value),
+            )
         try:
             number = float(value)
         except OverflowError:
             number = math.inf
         if not math.isfinite(number):
             raise self.error(
-                f"expected a finite number like {example}, got {short_repr(self.value)}"
+                QT_TRANSLATE_NOOP(
+                    "InputError", "expected a finite number like {example}, got {kind}"
+                ),
+                example=example,
+                kind=short_repr(self.value),
             )
         return number
 
-    def bounded(self, low: float, high: float, example: str, what: str = "") -> float:
-        """A number in [low, high]; ``what`` says what the number is, for the message."""
+    def bounded(
+        self, low: float, high: float, example: str, what: str = "", *, message: str = ""
+    ) -> float:
+        """A number in [low, high]; ``what`` says what the number is, for the message.
+
+        ``message`` replaces the message (a template marked for translation, with
+        ``{value}``, ``{low}``, ``{high}`` and ``{example}``): a translator can
+        then translate what the number is, which ``what`` leaves in English.
+        """
         number = self.number(example)
         if not low <= number <= high:
-            raise self.error(
-                f"{number:g} is outside {low:g}–{high:g}{f' for {what}' if what else ''}; "
-                f"write it like {example}"
-            )
+            if not message:
+                message = (
+                    QT_TRANSLATE_NOOP(
+                        "InputError",
+                        "{value:g} is outside {low:g}–{high:g} for {what}; write it like {example}",
+                    )
+                    if what
+                    else QT_TRANSLATE_NOOP(
+                        "InputError",
+                        "{value:g} is outside {low:g}–{high:g}; write it like {example}",
+                    )
+                )
+            raise self.error(message, value=number, low=low, high=high, what=what, example=example)
         return number
 
     def integer(self, low: int, high: int, example: str) -> int:
@@ -186,14 +256,23 @@ class Field:
         number = self.number(example)
         if not number.is_integer() or not low <= number <= high:
             raise self.error(
-                f"expected a whole number from {low} to {high} like {example}, got {number:g}"
+                QT_TRANSLATE_NOOP(
+                    "InputError",
+                    "expected a whole number from {low} to {high} like {example}, got {value:g}",
+                ),
+                low=low,
+                high=high,
+                example=example,
+                value=number,
             )
         return int(number)
 
     def positive(self, example: str = "1.5") -> float:
         number = self.number(example)
         if number <= 0.0:
-            raise self.error(f"must be positive, got {number:g}")
+            raise self.error(
+                QT_TRANSLATE_NOOP("InputError", "must be positive, got {value:g}"), value=number
+            )
         return number
 
     def heading(self) -> float:
@@ -206,7 +285,10 @@ class Field:
 
     def _angle_type(self) -> None:
         if isinstance(self.value, bool) or not isinstance(self.value, int | float | str):
-            raise self.error(f"expected an angle in degrees, got {describe_kind(self.value)}")
+            raise self.error(
+                QT_TRANSLATE_NOOP("InputError", "expected an angle in degrees, got {kind}"),
+                kind=describe_kind(self.value),
+            )
 
 
 def short_repr(value: Any, limit: int = 40) -> str:
@@ -216,14 +298,17 @@ def short_repr(value: Any, limit: int = 40) -> str:
 
 
 def describe_kind(value: Any) -> str:
+    """What ``value`` is, in words for a message (in the language installed)."""
     if value is None:
-        return "nothing (null)"
+        return translate("InputError", "nothing (null)")
     if isinstance(value, bool):
-        return f"{str(value).lower()} (a truth value)"
+        return format_text(
+            translate("InputError", "{value} (a truth value)"), value=str(value).lower()
+        )
     if isinstance(value, dict):
-        return "an object {…}"
+        return translate("InputError", "an object {…}")
     if isinstance(value, list):
-        return "a list […]"
+        return translate("InputError", "a list […]")
     if isinstance(value, str):
-        return f"the text {short_repr(value)}"
+        return format_text(translate("InputError", "the text {text}"), text=short_repr(value))
     return short_repr(value)

@@ -36,6 +36,7 @@ from compass_gui.core.coefficients import (
     ExactCoefficients,
 )
 from compass_gui.core.errors import InputError, UnstableCompassError
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP
 
 __all__ = [
     "CompassJacobian",
@@ -59,9 +60,21 @@ def table_headings(step_deg: float = 15.0, *, intercardinals: bool = False) -> n
     [40.0, 45.0, 50.0]
     """
     if isinstance(step_deg, bool) or not isinstance(step_deg, int | float):
-        raise InputError("step", f"expected a number of degrees, got {step_deg!r}")
+        raise InputError(
+            QT_TRANSLATE_NOOP("InputField", "step"),
+            QT_TRANSLATE_NOOP("InputError", "expected a number of degrees, got {value!r}"),
+            value=step_deg,
+        )
     if not math.isfinite(step_deg) or not 0.1 <= step_deg <= 90.0:
-        raise InputError("step", f"must be between 0.1° and 90°, got {step_deg:g}")
+        raise InputError(
+            QT_TRANSLATE_NOOP("InputField", "step"),
+            QT_TRANSLATE_NOOP(
+                "InputError", "must be between {low:g}° and {high:g}°, got {value:g}"
+            ),
+            low=0.1,
+            high=90.0,
+            value=step_deg,
+        )
     count = math.ceil(360.0 / step_deg - 1e-9)
     headings = np.round(np.arange(count) * float(step_deg), 9)
     if intercardinals:
@@ -130,9 +143,13 @@ class DeviationModel:
         self._gamma = complex(c.B, -c.C)
         if self.stability_margin() <= 0.0:
             raise UnstableCompassError(
-                "coefficients so large that no compass could settle: the compass heading "
-                "would not increase steadily with the magnetic heading "
-                f"({_describe(c)})"
+                QT_TRANSLATE_NOOP(
+                    "InputError",
+                    "coefficients so large that no compass could settle: the compass heading "
+                    "would not increase steadily with the magnetic heading "
+                    "(A={A:.3g}°, B={B:.3g}°, C={C:.3g}°, D={D:.3g}°, E={E:.3g}°)",
+                ),
+                **c.degrees(),
             )
 
     def stability_margin(self) -> float:
@@ -330,11 +347,19 @@ class DeviationModel:
                     break
                 x = x + np.linalg.solve(jac, miss)
             else:
-                raise UnstableCompassError("no settled compass has these approximate coefficients")
+                raise UnstableCompassError(
+                    QT_TRANSLATE_NOOP(
+                        "InputError", "no settled compass has these approximate coefficients"
+                    )
+                )
         except (UnstableCompassError, np.linalg.LinAlgError):
             raise UnstableCompassError(
-                "no compass that could settle has these approximate coefficients "
-                f"({', '.join(f'{k}={v:g}°' for k, v in approximate.as_dict().items())})"
+                QT_TRANSLATE_NOOP(
+                    "InputError",
+                    "no compass that could settle has these approximate coefficients "
+                    "(A={A:g}°, B={B:g}°, C={C:g}°, D={D:g}°, E={E:g}°)",
+                ),
+                **approximate.as_dict(),
             ) from None
         return cls(ExactCoefficients.from_array(x))
 
@@ -355,10 +380,6 @@ def force_bracket(
         + c.D * np.cos(two)
         - c.E * np.sin(two)
     )
-
-
-def _describe(coefficients: ExactCoefficients) -> str:
-    return ", ".join(f"{k}={v:.3g}°" for k, v in coefficients.degrees().items())
 
 
 def largest_difference(

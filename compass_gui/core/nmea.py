@@ -32,6 +32,7 @@ from dataclasses import dataclass
 from typing import Any, Literal
 
 from compass_gui.core.errors import InputError
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP
 from compass_gui.core.model import DeviationModel
 from compass_gui.core.position import Position
 
@@ -63,6 +64,29 @@ _USED = frozenset(_HEADINGS) | {"RMC", "GGA", "ZDA"}
 # S simulator; refused: V invalid, M manual input (typed in, not measured)
 _THS_MODES = frozenset("AES")
 _LONGEST = 1000  # far beyond NMEA's 82 characters: longer is noise, not a sentence
+_NMEA = QT_TRANSLATE_NOOP("InputField", "NMEA")  # the field of what is not yet a sentence
+# Why a THS heading is refused, by its mode ({mode}: the letter sent)
+_THS_REFUSED = {
+    "V": QT_TRANSLATE_NOOP("InputError", "the heading is invalid (mode {mode})"),
+    "M": QT_TRANSLATE_NOOP(
+        "InputError", "the heading is typed in by hand, not measured (mode {mode})"
+    ),
+    "": QT_TRANSLATE_NOOP("InputError", "the heading is unknown (mode empty)"),
+}
+_THS_UNKNOWN = QT_TRANSLATE_NOOP("InputError", "the heading is unknown (mode {mode})")
+# A coordinate refused: (its field empty, its minutes beyond 60 ({raw}: the field), no hemisphere)
+_COORDINATE_REFUSED = {
+    "latitude": (
+        QT_TRANSLATE_NOOP("InputError", "no latitude (its field is empty or not ddmm.mm)"),
+        QT_TRANSLATE_NOOP("InputError", "latitude {raw!r}: the minutes are not below 60"),
+        QT_TRANSLATE_NOOP("InputError", "latitude without N or S"),
+    ),
+    "longitude": (
+        QT_TRANSLATE_NOOP("InputError", "no longitude (its field is empty or not ddmm.mm)"),
+        QT_TRANSLATE_NOOP("InputError", "longitude {raw!r}: the minutes are not below 60"),
+        QT_TRANSLATE_NOOP("InputError", "longitude without E or W"),
+    ),
+}
 
 
 @dataclass(frozen=True)
@@ -104,11 +128,31 @@ class TimeFix:
 
 
 class NmeaError(InputError):
-    """A sentence that cannot be used: ``field`` is its address (``HEHDT``), the message says why."""
+    """A sentence that cannot be used: ``field`` is its address (``HEHDT``), the message says why.
+
+    ``NmeaError(sentence, template, **values)``, the template marked with
+    ``QT_TRANSLATE_NOOP("InputError", ...)`` as every InputError's.
+    """
+
+    def __init__(self, sentence: str, template: str, /, **values: object) -> None:
+        super().__init__(sentence, template, **values)
+        self.cause: InputError | None = None
+
+    @classmethod
+    def because(cls, sentence: str, error: InputError) -> NmeaError:
+        """The sentence refused for ``error`` (a value another check refused), its text as the message."""
+        made = cls(sentence, "{reason}", reason=str(error))
+        made.cause = error
+        return made
 
     @property
     def sentence(self) -> str:
         return self.field
+
+    def translated_message(self) -> str:
+        if self.cause is not None:
+            return self.cause.translated()
+        return super().translated_message()
 
 
 def fresh(fix: HeadingFix | PositionFix | TimeFix, now: float) -> bool:
@@ -127,7 +171,11 @@ def checksum(body: str) -> str:
 def hdt_sentence(heading_deg: float, talker: str = "HC") -> str:
     """An HDT sentence (with CR LF) for a true heading, e.g. one computed from the magnetic compass."""
     if not math.isfinite(heading_deg):
-        raise InputError("heading", f"{heading_deg!r} is not a number")
+        raise InputError(
+            QT_TRANSLATE_NOOP("InputField", "heading"),
+            QT_TRANSLATE_NOOP("InputError", "{value!r} is not a number"),
+            value=heading_deg,
+        )
     body = f"{talker}HDT,{heading_deg % 360.0:.1f},T"
     return f"${body}*{checksum(body)}\r\n"
 
@@ -156,15 +204,22 @@ def true_from_compass(
     """
     if fix.kind != "magnetic" or fix.sentence != "HDG":
         raise InputError(
-            "heading",
-            f"{fix.talker}{fix.sentence} is not a magnetic compass's own heading (HDG): "
-            "only that is corrected through the card",
+            QT_TRANSLATE_NOOP("InputField", "heading"),
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "{sentence} is not a magnetic compass's own heading (HDG): "
+                "only that is corrected through the card",
+            ),
+            sentence=f"{fix.talker}{fix.sentence}",
         )
     variation = fix.variation_deg if fix.variation_deg is not None else variation_deg
     if variation is None or not math.isfinite(variation):
         raise InputError(
-            "variation",
-            "no variation: the compass sends none and none is known for the ship's position",
+            QT_TRANSLATE_NOOP("InputField", "variation"),
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "no variation: the compass sends none and none is known for the ship's position",
+            ),
         )
     deviation, _ = model.deviation_by_compass(fix.heading_deg)
     return (fix.heading_deg + float(deviation) + variation) % 360.0
@@ -187,17 +242,24 @@ def _text(data: bytes | str) -> str:
             text = data.decode("ascii")
         except UnicodeDecodeError:
             raise NmeaError(
-                "NMEA", "not text (bytes that are not ASCII): wrong baud rate?"
+                _NMEA,
+                QT_TRANSLATE_NOOP(
+                    "InputError", "not text (bytes that are not ASCII): wrong baud rate?"
+                ),
             ) from None
     else:
         text = data.removeprefix(HEADER_61162_450.decode("ascii"))
         if not text.isascii():
-            raise NmeaError("NMEA", "not ASCII text: wrong baud rate?")
+            raise NmeaError(
+                _NMEA, QT_TRANSLATE_NOOP("InputError", "not ASCII text: wrong baud rate?")
+            )
     text = text.strip("\r\n\t \x00")
     while text.startswith("\\"):  # tag blocks: their time and source are not used here
         end = text.find("\\", 1)
         if end < 0:
-            raise NmeaError("NMEA", "a tag block (\\…\\) without its end")
+            raise NmeaError(
+                _NMEA, QT_TRANSLATE_NOOP("InputError", "a tag block (\\…\\) without its end")
+            )
         text = text[end + 1 :].lstrip()
     return text
 
@@ -213,9 +275,17 @@ def parse_sentence(data: bytes | str, received: float) -> HeadingFix | PositionF
     if not text or text.startswith("!"):
         return None  # an empty line, or AIS and other encapsulated data
     if not text.startswith("$"):
-        raise NmeaError("NMEA", f"not an NMEA sentence (no $ at the start): {_shown(text)}")
+        raise NmeaError(
+            _NMEA,
+            QT_TRANSLATE_NOOP("InputError", "not an NMEA sentence (no $ at the start): {text}"),
+            text=_shown(text),
+        )
     if len(text) > _LONGEST:
-        raise NmeaError("NMEA", f"{len(text)} characters: far too long for a sentence")
+        raise NmeaError(
+            _NMEA,
+            QT_TRANSLATE_NOOP("InputError", "{length} characters: far too long for a sentence"),
+            length=len(text),
+        )
     address = text[1:].split(",", 1)[0].split("*", 1)[0]
     if len(address) != 5 or address.startswith("P") or not address.isalnum():
         return None  # proprietary or not a standard address: nothing of ours
@@ -223,7 +293,12 @@ def parse_sentence(data: bytes | str, received: float) -> HeadingFix | PositionF
     if sentence not in _USED:
         return None
     if "*" not in text:
-        raise NmeaError(address, "no checksum (*hh at the end): the sentence may be cut")
+        raise NmeaError(
+            address,
+            QT_TRANSLATE_NOOP(
+                "InputError", "no checksum (*hh at the end): the sentence may be cut"
+            ),
+        )
     message = _decode(text, address)
     fields = text[1:].split("*", 1)[0].split(",")[1:]
     try:
@@ -235,7 +310,7 @@ def parse_sentence(data: bytes | str, received: float) -> HeadingFix | PositionF
     except NmeaError:
         raise
     except InputError as error:  # Position refused the numbers
-        raise NmeaError(address, str(error)) from None
+        raise NmeaError.because(address, error) from None
 
 
 def _shown(text: str) -> str:
@@ -258,13 +333,20 @@ def _decode(text: str, address: str) -> Any:
         sent = text.rsplit("*", 1)[1].strip()
         body = text[1:].split("*", 1)[0]
         raise NmeaError(
-            address, f"bad checksum *{sent} (should be *{checksum(body)}): the data are damaged"
+            address,
+            QT_TRANSLATE_NOOP(
+                "InputError", "bad checksum *{sent} (should be *{right}): the data are damaged"
+            ),
+            sent=sent,
+            right=checksum(body),
         ) from None
     except (NMEATypeError, NMEAMessageError, ValueError, TypeError, IndexError) as error:
         # NMEATypeError: a field that is not of its type ("27x.5" for a heading)
-        raise NmeaError(address, f"malformed: {error}") from None
+        raise NmeaError(
+            address, QT_TRANSLATE_NOOP("InputError", "malformed: {error}"), error=str(error)
+        ) from None
     if message is None:
-        raise NmeaError(address, "malformed sentence")
+        raise NmeaError(address, QT_TRANSLATE_NOOP("InputError", "malformed sentence"))
     return message
 
 
@@ -278,9 +360,18 @@ def _number(message: Any, name: str) -> float | None:
 def _heading_value(message: Any, name: str, address: str) -> float:
     value = _number(message, name)
     if value is None:
-        raise NmeaError(address, "no heading (its field is empty): the instrument has none to give")
+        raise NmeaError(
+            address,
+            QT_TRANSLATE_NOOP(
+                "InputError", "no heading (its field is empty): the instrument has none to give"
+            ),
+        )
     if not 0.0 <= value <= 360.0:
-        raise NmeaError(address, f"heading {value:g} is not between 0 and 360")
+        raise NmeaError(
+            address,
+            QT_TRANSLATE_NOOP("InputError", "heading {value:g} is not between 0 and 360"),
+            value=value,
+        )
     return value % 360.0 + 0.0
 
 
@@ -297,20 +388,27 @@ def _heading(message: Any, talker: str, sentence: str, address: str, received: f
     if sentence == "HDT":
         unit = getattr(message, "headingTu", "")
         if unit not in ("T", ""):
-            raise NmeaError(address, f"unit {unit!r}: an HDT heading is true (T)")
+            raise NmeaError(
+                address,
+                QT_TRANSLATE_NOOP("InputError", "unit {unit!r}: an HDT heading is true (T)"),
+                unit=unit,
+            )
         heading = _heading_value(message, "headingT", address)
         return HeadingFix("true", heading, received, talker, sentence)
     if sentence == "THS":
         mode = getattr(message, "mi", "")
         if mode not in _THS_MODES:
-            why = {"V": "invalid", "M": "typed in by hand, not measured"}.get(mode, "unknown")
-            raise NmeaError(address, f"the heading is {why} (mode {mode or 'empty'})")
+            raise NmeaError(address, _THS_REFUSED.get(mode, _THS_UNKNOWN), mode=mode)
         heading = _heading_value(message, "headt", address)
         return HeadingFix("true", heading, received, talker, sentence)
     if sentence == "HDM":
         unit = getattr(message, "headingMag", "")
         if unit not in ("M", ""):
-            raise NmeaError(address, f"unit {unit!r}: an HDM heading is magnetic (M)")
+            raise NmeaError(
+                address,
+                QT_TRANSLATE_NOOP("InputError", "unit {unit!r}: an HDM heading is magnetic (M)"),
+                unit=unit,
+            )
         heading = _heading_value(message, "headingM", address)
         return HeadingFix("magnetic", heading, received, talker, sentence)
     heading = _heading_value(message, "headingM", address)  # HDG: the sensor's own heading
@@ -326,13 +424,14 @@ def _heading(message: Any, talker: str, sentence: str, address: str, received: f
 
 
 def _coordinate(value: Any, raw: str, letter: Any, letters: str, what: str, address: str) -> float:
+    empty, minutes, hemisphere = _COORDINATE_REFUSED[what]
     if not isinstance(value, float):
-        raise NmeaError(address, f"no {what} (its field is empty or not ddmm.mm)")
+        raise NmeaError(address, empty)
     dot = raw.find(".")
     if dot >= 2 and not 0.0 <= float(raw[dot - 2 :]) < 60.0:
-        raise NmeaError(address, f"{what} {raw!r}: the minutes are not below 60")
+        raise NmeaError(address, minutes, raw=raw)
     if letter not in letters:
-        raise NmeaError(address, f"{what} without {' or '.join(letters)}")
+        raise NmeaError(address, hemisphere)
     return -abs(value) if letter in "SW" else abs(value)  # pynmeagps may have signed it
 
 
@@ -342,14 +441,35 @@ def _position(
     if sentence == "RMC":
         status = getattr(message, "status", "")
         if status != "A":
-            raise NmeaError(address, f"no valid position (status {status or 'empty'}, not A)")
+            if not status:
+                raise NmeaError(
+                    address,
+                    QT_TRANSLATE_NOOP("InputError", "no valid position (status empty, not A)"),
+                )
+            raise NmeaError(
+                address,
+                QT_TRANSLATE_NOOP("InputError", "no valid position (status {status}, not A)"),
+                status=status,
+            )
         if getattr(message, "posMode", "") == "N" or getattr(message, "navStatus", "") == "V":
-            raise NmeaError(address, "no valid position (the receiver says: no fix)")
+            raise NmeaError(
+                address,
+                QT_TRANSLATE_NOOP("InputError", "no valid position (the receiver says: no fix)"),
+            )
         at = 2  # the latitude's field
     else:
         quality = getattr(message, "quality", "")
         if not isinstance(quality, int) or quality == 0:
-            raise NmeaError(address, f"no valid position (fix quality {quality or 'empty'})")
+            if not quality:
+                raise NmeaError(
+                    address,
+                    QT_TRANSLATE_NOOP("InputError", "no valid position (fix quality empty)"),
+                )
+            raise NmeaError(
+                address,
+                QT_TRANSLATE_NOOP("InputError", "no valid position (fix quality {quality})"),
+                quality=quality,
+            )
         at = 1
     raw = fields + ["", "", "", "", ""]
     lat = _coordinate(message.lat, raw[at], message.NS, "NS", "latitude", address)
@@ -368,11 +488,19 @@ def _zda(message: Any, address: str, received: float) -> TimeFix:
     month: Any = getattr(message, "month", "")
     date: Any = getattr(message, "day", "")
     if not (isinstance(clock, dt.time) and all(isinstance(p, int) for p in (year, month, date))):
-        raise NmeaError(address, "no date and time (a field is empty)")
+        raise NmeaError(
+            address, QT_TRANSLATE_NOOP("InputError", "no date and time (a field is empty)")
+        )
     try:
         day = dt.date(year, month, date)
     except (ValueError, OverflowError) as error:
-        raise NmeaError(address, f"not a real date: {error}") from None
+        raise NmeaError(
+            address, QT_TRANSLATE_NOOP("InputError", "not a real date: {error}"), error=str(error)
+        ) from None
     if not 1980 <= day.year <= 2100:
-        raise NmeaError(address, f"the year {day.year} cannot be today's")
+        raise NmeaError(
+            address,
+            QT_TRANSLATE_NOOP("InputError", "the year {year} cannot be today's"),
+            year=day.year,
+        )
     return TimeFix(dt.datetime.combine(day, clock, tzinfo=dt.UTC), received, "ZDA")

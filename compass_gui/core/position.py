@@ -28,8 +28,9 @@ import math
 import re
 from dataclasses import dataclass
 
-from compass_gui.core.angles import _clean, _magnitude
+from compass_gui.core.angles import _EMPTY, _UNREADABLE, _clean, _magnitude
 from compass_gui.core.errors import InputError
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP, number
 
 __all__ = [
     "POSITION_EXAMPLE",
@@ -43,10 +44,15 @@ __all__ = [
     "parse_utc",
 ]
 
-POSITION_EXAMPLE = "53°25.8'N 014°33.0'E, 53 25.8 N 14 33.0 E or 53.43 14.55"
-TIME_EXAMPLE = "2026-12-14 02:05Z, 2026-12-14T02:05:30Z or 2026-12-14 03:05+01:00"
-_LATITUDE_EXAMPLE = "53°25.8'N, 53 25.8 N or 53.43"
-_LONGITUDE_EXAMPLE = "014°33.0'E, 14 33.0 E or 14.55"
+POSITION_EXAMPLE = QT_TRANSLATE_NOOP(
+    "InputError", "53°25.8'N 014°33.0'E, 53 25.8 N 14 33.0 E or 53.43 14.55"
+)
+TIME_EXAMPLE = QT_TRANSLATE_NOOP(
+    "InputError", "2026-12-14 02:05Z, 2026-12-14T02:05:30Z or 2026-12-14 03:05+01:00"
+)
+_LATITUDE_EXAMPLE = QT_TRANSLATE_NOOP("InputError", "53°25.8'N, 53 25.8 N or 53.43")
+_LONGITUDE_EXAMPLE = QT_TRANSLATE_NOOP("InputError", "014°33.0'E, 14 33.0 E or 14.55")
+_EXPECTED_TEXT = QT_TRANSLATE_NOOP("InputError", "expected a text like {example}, got {value!r}")
 
 
 @dataclass(frozen=True)
@@ -58,9 +64,17 @@ class Position:
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.lat_deg) and -90.0 <= self.lat_deg <= 90.0):
-            raise InputError("latitude", f"{self.lat_deg!r} is not between 90°S and 90°N")
+            raise InputError(
+                QT_TRANSLATE_NOOP("InputField", "latitude"),
+                QT_TRANSLATE_NOOP("InputError", "{value} is not between 90°S and 90°N"),
+                value=self.lat_deg,
+            )
         if not (math.isfinite(self.lon_deg) and -180.0 <= self.lon_deg <= 180.0):
-            raise InputError("longitude", f"{self.lon_deg!r} is not between 180°W and 180°E")
+            raise InputError(
+                QT_TRANSLATE_NOOP("InputField", "longitude"),
+                QT_TRANSLATE_NOOP("InputError", "{value} is not between 180°W and 180°E"),
+                value=self.lon_deg,
+            )
 
     def __str__(self) -> str:
         return format_position(self)
@@ -75,10 +89,9 @@ def _coordinate(
     text: str, field: str, positive: str, negative: str, limit: float, example: str
 ) -> float:
     """One latitude or longitude: a magnitude with a hemisphere letter or a sign, not both."""
-    kind = "latitude" if positive == "N" else "longitude"
     cleaned = _clean(text)
     if not cleaned:
-        raise InputError(field, f"is empty; write it like {example}")
+        raise InputError(field, _EMPTY, example=example)
     letter = ""
     body = cleaned
     if body[0].upper() in "NSEW":
@@ -86,34 +99,59 @@ def _coordinate(
     elif body[-1].upper() in "NSEW":
         letter, body = body[-1].upper(), body[:-1].strip()
     if letter and letter not in (positive, negative):
-        raise InputError(
-            field, f"{text!r}: a {kind} is {positive} or {negative}; write it like {example}"
+        wrong = (
+            QT_TRANSLATE_NOOP(
+                "InputError", "{text!r}: a latitude is N or S; write it like {example}"
+            )
+            if positive == "N"
+            else QT_TRANSLATE_NOOP(
+                "InputError", "{text!r}: a longitude is E or W; write it like {example}"
+            )
         )
+        raise InputError(field, wrong, text=text, example=example)
     sign = 1.0
     if body[:1] in ("+", "-"):
         if letter:
             raise InputError(
-                field, f"{text!r} has both a sign and {letter}; give one, like {example}"
+                field,
+                QT_TRANSLATE_NOOP(
+                    "InputError", "{text!r} has both a sign and {letter}; give one, like {example}"
+                ),
+                text=text,
+                letter=letter,
+                example=example,
             )
         sign = -1.0 if body[0] == "-" else 1.0
         body = body[1:].strip()
     magnitude = _magnitude(body)
     if magnitude is None:
-        raise InputError(field, f"cannot read {text!r}; write it like {example}")
+        raise InputError(field, _UNREADABLE, text=text, example=example)
     value = sign * magnitude * (-1.0 if letter == negative else 1.0)
     if abs(value) > limit:
-        raise InputError(field, f"{text!r} is beyond {limit:g}°; write it like {example}")
+        raise InputError(
+            field,
+            QT_TRANSLATE_NOOP(
+                "InputError", "{text!r} is beyond {limit:g}°; write it like {example}"
+            ),
+            text=text,
+            limit=limit,
+            example=example,
+        )
     return value + 0.0
 
 
-def parse_latitude(text: str | float, field: str = "latitude") -> float:
+def parse_latitude(
+    text: str | float, field: str = QT_TRANSLATE_NOOP("InputField", "latitude")
+) -> float:
     """A latitude, north positive: ``53°25.8'N``, ``53 25.8 N``, ``S33.5``, ``-33.5``."""
     if not isinstance(text, str):
         return Position(_number(text, field), 0.0).lat_deg
     return _coordinate(text, field, "N", "S", 90.0, _LATITUDE_EXAMPLE)
 
 
-def parse_longitude(text: str | float, field: str = "longitude") -> float:
+def parse_longitude(
+    text: str | float, field: str = QT_TRANSLATE_NOOP("InputField", "longitude")
+) -> float:
     """A longitude, east positive: ``014°33.0'E``, ``14 33 E``, ``W5.5``, ``-5.5``."""
     if not isinstance(text, str):
         return Position(0.0, _number(text, field)).lon_deg
@@ -123,7 +161,12 @@ def parse_longitude(text: str | float, field: str = "longitude") -> float:
 def _number(value: object, field: str) -> float:
     if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
         raise InputError(
-            field, f"expected a number or a text like {POSITION_EXAMPLE}, got {value!r}"
+            field,
+            QT_TRANSLATE_NOOP(
+                "InputError", "expected a number or a text like {example}, got {value!r}"
+            ),
+            example=POSITION_EXAMPLE,
+            value=value,
         )
     return float(value)
 
@@ -145,19 +188,60 @@ def _split(cleaned: str) -> tuple[str, str] | None:
     return match.group("a").strip(), match.group("b").strip()
 
 
-def parse_position(text: str, field: str = "position") -> Position:
-    """A position as navigators write it (see the module's examples); InputError naming the part."""
+def _decimal_commas(text: str) -> str:
+    """A comma between two digits as a decimal point, unless the number before it has one already.
+
+    ``53°22,5'N`` is 22.5 minutes, ``53,43 14,55`` two decimal degrees; but in
+    ``53.43,14.55`` the comma separates the latitude from the longitude.
+    """
+    out: list[str] = []
+    has_point = False  # the number being read has its decimal point already
+    for index, char in enumerate(text):
+        if (
+            char == ","
+            and 0 < index < len(text) - 1
+            and text[index - 1].isdigit()
+            and text[index + 1].isdigit()
+        ):
+            out.append(", " if has_point else ".")
+            has_point = not has_point
+            continue
+        if char == ".":
+            has_point = True
+        elif not char.isdigit():
+            has_point = False
+        out.append(char)
+    return "".join(out)
+
+
+def parse_position(text: str, field: str = QT_TRANSLATE_NOOP("InputField", "position")) -> Position:
+    """A position as navigators write it (see the module's examples); InputError naming the part.
+
+    A comma between two digits is a decimal comma; one elsewhere separates the
+    latitude from the longitude:
+
+    >>> parse_position("54°22,5'N, 018°40,0'E")
+    Position(lat_deg=54.375, lon_deg=18.666666666666668)
+    >>> parse_position("53,43 14,55") == parse_position("53.43,14.55")
+    True
+    """
     if not isinstance(text, str):
-        raise InputError(field, f"expected a text like {POSITION_EXAMPLE}, got {text!r}")
-    cleaned = _clean(text)
+        raise InputError(field, _EXPECTED_TEXT, example=POSITION_EXAMPLE, value=text)
+    cleaned = _clean(_decimal_commas(text))
     if not cleaned:
-        raise InputError(field, f"is empty; write it like {POSITION_EXAMPLE}")
+        raise InputError(field, _EMPTY, example=POSITION_EXAMPLE)
     parts = _split(cleaned)
     if parts is None or not all(parts):
-        raise InputError(field, f"cannot read {text!r}; write it like {POSITION_EXAMPLE}")
+        raise InputError(field, _UNREADABLE, text=text, example=POSITION_EXAMPLE)
     latitude, longitude = parts
     if re.search(r"[EWew]", latitude) and re.search(r"[NSns]", longitude):
-        raise InputError(field, f"{text!r}: give the latitude first, then the longitude")
+        raise InputError(
+            field,
+            QT_TRANSLATE_NOOP(
+                "InputError", "{text!r}: give the latitude first, then the longitude"
+            ),
+            text=text,
+        )
     return Position(
         parse_latitude(latitude, f"{field}: latitude"),
         parse_longitude(longitude, f"{field}: longitude"),
@@ -167,7 +251,8 @@ def parse_position(text: str, field: str = "position") -> Position:
 def _dm(value: float, degree_digits: int, minute_decimals: int) -> str:
     minutes = round(abs(value) * 60.0, minute_decimals)
     degrees, minutes = divmod(minutes, 60.0)
-    return f"{int(degrees):0{degree_digits}d}°{minutes:0{3 + minute_decimals}.{minute_decimals}f}'"
+    shown = number(minutes, f"0{3 + minute_decimals}.{minute_decimals}f")
+    return f"{int(degrees):0{degree_digits}d}°{shown}'"
 
 
 def format_position(position: Position, minute_decimals: int = 1) -> str:
@@ -184,21 +269,28 @@ _TIME = re.compile(
 )
 
 
-def parse_utc(text: str, field: str = "time", *, assume_utc: bool = True) -> dt.datetime:
+def parse_utc(
+    text: str, field: str = QT_TRANSLATE_NOOP("InputField", "time"), *, assume_utc: bool = True
+) -> dt.datetime:
     """A time as an aware UTC datetime: ``2026-12-14 02:05Z``, ``…T02:05:30``, ``… 03:05+01:00``.
 
     Without a zone the time is taken as UTC when ``assume_utc`` (the field
     says UTC), else refused: a local time needs its zone.
     """
     if not isinstance(text, str):
-        raise InputError(field, f"expected a text like {TIME_EXAMPLE}, got {text!r}")
+        raise InputError(field, _EXPECTED_TEXT, example=TIME_EXAMPLE, value=text)
     match = _TIME.match(text.strip())
     if match is None:
-        raise InputError(field, f"cannot read {text!r}; write it like {TIME_EXAMPLE}")
+        raise InputError(field, _UNREADABLE, text=text, example=TIME_EXAMPLE)
     zone = (match.group("zone") or "").upper()
     if not zone and not assume_utc:
         raise InputError(
-            field, f"{text!r} has no zone; add Z for UTC or the zone, like {TIME_EXAMPLE}"
+            field,
+            QT_TRANSLATE_NOOP(
+                "InputError", "{text!r} has no zone; add Z for UTC or the zone, like {example}"
+            ),
+            text=text,
+            example=TIME_EXAMPLE,
         )
     clock = match.group("time")
     if len(clock.split(":")[0]) == 1:
@@ -207,7 +299,12 @@ def parse_utc(text: str, field: str = "time", *, assume_utc: bool = True) -> dt.
         naive = dt.datetime.fromisoformat(f"{match.group('date')}T{clock}")
     except ValueError:
         raise InputError(
-            field, f"{text!r} is not a real date and time; write it like {TIME_EXAMPLE}"
+            field,
+            QT_TRANSLATE_NOOP(
+                "InputError", "{text!r} is not a real date and time; write it like {example}"
+            ),
+            text=text,
+            example=TIME_EXAMPLE,
         ) from None
     if zone in ("", "Z", "UTC", "GMT"):
         offset = dt.timedelta(0)
@@ -215,11 +312,20 @@ def parse_utc(text: str, field: str = "time", *, assume_utc: bool = True) -> dt.
         digits = zone.replace(":", "")
         hours, minutes = int(digits[1:3]), int(digits[3:5])
         if hours > 14 or minutes >= 60:
-            raise InputError(field, f"{zone} is not a time zone; write it like {TIME_EXAMPLE}")
+            raise InputError(
+                field,
+                QT_TRANSLATE_NOOP(
+                    "InputError", "{zone} is not a time zone; write it like {example}"
+                ),
+                zone=zone,
+                example=TIME_EXAMPLE,
+            )
         offset = dt.timedelta(hours=hours, minutes=minutes) * (-1 if digits[0] == "-" else 1)
     when = naive.replace(tzinfo=dt.timezone(offset)).astimezone(dt.UTC)
     if not 1900 <= when.year <= 2100:
-        raise InputError(field, f"{text!r} is outside 1900–2100")
+        raise InputError(
+            field, QT_TRANSLATE_NOOP("InputError", "{text!r} is outside 1900–2100"), text=text
+        )
     return when
 
 

@@ -8,16 +8,34 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-__all__ = ["AIRY_SEQUENCE", "CHECKLIST", "AiryStep"]
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP, translate
 
+__all__ = ["AIRY_SEQUENCE", "CHECKLIST", "AiryStep", "checklist_text"]
+
+# (key, text): the texts are shown with checklist_text (translated, context "Procedures")
 CHECKLIST = (
-    ("binnacle", "binnacle secure and the lubber line on the fore-and-aft line"),
-    ("flinders", "Flinders bar set (length recorded)"),
-    ("spheres", "spheres set and free of permanent magnetism"),
-    ("heeling", "heeling magnet set"),
-    ("keel", "ship upright, on an even keel"),
-    ("iron", "no moving iron near the compass (cranes, derricks, boats, cargo)"),
+    (
+        "binnacle",
+        QT_TRANSLATE_NOOP(
+            "Procedures", "binnacle secure and the lubber line on the fore-and-aft line"
+        ),
+    ),
+    ("flinders", QT_TRANSLATE_NOOP("Procedures", "Flinders bar set (length recorded)")),
+    ("spheres", QT_TRANSLATE_NOOP("Procedures", "spheres set and free of permanent magnetism")),
+    ("heeling", QT_TRANSLATE_NOOP("Procedures", "heeling magnet set")),
+    ("keel", QT_TRANSLATE_NOOP("Procedures", "ship upright, on an even keel")),
+    (
+        "iron",
+        QT_TRANSLATE_NOOP(
+            "Procedures", "no moving iron near the compass (cranes, derricks, boats, cargo)"
+        ),
+    ),
 )
+
+
+def checklist_text(key: str) -> str:
+    """The checklist's item ``key`` in the installed language."""
+    return translate("Procedures", dict(CHECKLIST)[key])
 
 
 @dataclass(frozen=True)

@@ -17,6 +17,7 @@ from typing import Any
 from compass_gui.core.angles import parse_signed_angle
 from compass_gui.core.coefficients import ShieldingConstants
 from compass_gui.core.errors import InputError
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP
 from compass_gui.core.inputs import (
     MAX_COEFFICIENT_DEG,
     read_force,
@@ -40,6 +41,7 @@ from compass_gui.core.records import (
     CARD_KINDS,
     COMPASS_POSITIONS,
     MAIN_PHASE,
+    MUST_BE_ONE_OF,
     Card,
     CardConditions,
     Compass,
@@ -74,6 +76,36 @@ DOCUMENT_VERSION = 1
 KNOWN_VERSIONS = (1,)
 FIRST_YEAR, LAST_YEAR = 1900, 2100
 
+# what a version that is not a number, and one this program never wrote, is told: by format
+_VERSION_MESSAGES = {
+    "card": (
+        QT_TRANSLATE_NOOP(
+            "InputError", "expected the card format's version number, like {version}, got {kind}"
+        ),
+        QT_TRANSLATE_NOOP(
+            "InputError",
+            "{value} is not a version of the card format (this program reads {version})",
+        ),
+    ),
+    "survey": (
+        QT_TRANSLATE_NOOP(
+            "InputError", "expected the survey format's version number, like {version}, got {kind}"
+        ),
+        QT_TRANSLATE_NOOP(
+            "InputError",
+            "{value} is not a version of the survey format (this program reads {version})",
+        ),
+    ),
+}
+_TOO_LONG = QT_TRANSLATE_NOOP("InputError", "is longer than {limit} characters")
+_NOT_A_RECORD = {
+    "update": QT_TRANSLATE_NOOP("InputError", "is not a single-heading update record: {reason}"),
+    "correctors": QT_TRANSLATE_NOOP(
+        "InputError", "is not a record of corrector positions: {reason}"
+    ),
+    "card": QT_TRANSLATE_NOOP("InputError", "is not a deviation card: {reason}"),
+}
+
 
 def _check_version(doc: Field, what: str) -> None:
     """Refuse a document of a version this program does not know (absent: the current one)."""
@@ -81,34 +113,49 @@ def _check_version(doc: Field, what: str) -> None:
     if sub is None:
         return
     value = sub.value
+    not_a_number, unknown = _VERSION_MESSAGES[what]
     if isinstance(value, bool) or not isinstance(value, int):
-        raise sub.error(
-            f"expected the {what} format's version number, like {DOCUMENT_VERSION}, got {describe_kind(value)}"
-        )
+        raise sub.error(not_a_number, version=DOCUMENT_VERSION, kind=describe_kind(value))
     if value > max(KNOWN_VERSIONS):
         raise sub.error(
-            f"version {value} was written by a newer compass_gui; update the program "
-            f"(this one reads version {DOCUMENT_VERSION})"
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "version {value} was written by a newer compass_gui; update the program "
+                "(this one reads version {version})",
+            ),
+            value=value,
+            version=DOCUMENT_VERSION,
         )
     if value not in KNOWN_VERSIONS:
-        raise sub.error(
-            f"{value} is not a version of the {what} format (this program reads {DOCUMENT_VERSION})"
-        )
+        raise sub.error(unknown, value=value, version=DOCUMENT_VERSION)
 
 
 def _check_year(field: Field, year: int) -> None:
     if not FIRST_YEAR <= year <= LAST_YEAR:
-        raise field.error(f"the year {year} is outside {FIRST_YEAR}–{LAST_YEAR}; check the date")
+        raise field.error(
+            QT_TRANSLATE_NOOP(
+                "InputError", "the year {year} is outside {first}–{last}; check the date"
+            ),
+            year=year,
+            first=FIRST_YEAR,
+            last=LAST_YEAR,
+        )
 
 
 def _date(field: Field) -> dt.date:
     value = field.value
     if not isinstance(value, str):
-        raise field.error(f"expected a date like 2026-03-14, got {describe_kind(value)}")
+        raise field.error(
+            QT_TRANSLATE_NOOP("InputError", "expected a date like 2026-03-14, got {kind}"),
+            kind=describe_kind(value),
+        )
     try:
         date = dt.date.fromisoformat(value.strip()[:10])
     except ValueError:
-        raise field.error(f"{short_repr(value)} is not a date like 2026-03-14") from None
+        raise field.error(
+            QT_TRANSLATE_NOOP("InputError", "{text} is not a date like 2026-03-14"),
+            text=short_repr(value),
+        ) from None
     _check_year(field, date.year)
     return date
 
@@ -117,13 +164,19 @@ def _datetime(field: Field) -> dt.datetime:
     value = field.value
     if not isinstance(value, str):
         raise field.error(
-            f"expected a date and time like 2026-03-14T09:30:00, got {describe_kind(value)}"
+            QT_TRANSLATE_NOOP(
+                "InputError", "expected a date and time like 2026-03-14T09:30:00, got {kind}"
+            ),
+            kind=describe_kind(value),
         )
     try:
         moment = dt.datetime.fromisoformat(value.strip())
     except ValueError:
         raise field.error(
-            f"{short_repr(value)} is not a date and time like 2026-03-14T09:30:00"
+            QT_TRANSLATE_NOOP(
+                "InputError", "{text} is not a date and time like 2026-03-14T09:30:00"
+            ),
+            text=short_repr(value),
         ) from None
     _check_year(field, moment.year)
     return moment
@@ -134,10 +187,13 @@ def _text(doc: Field, key: str, limit: int = 400) -> str:
     if sub is None:
         return ""
     if not isinstance(sub.value, str | int | float) or isinstance(sub.value, bool):
-        raise sub.error(f"expected text, got {describe_kind(sub.value)}")
+        raise sub.error(
+            QT_TRANSLATE_NOOP("InputError", "expected text, got {kind}"),
+            kind=describe_kind(sub.value),
+        )
     text = str(sub.value).strip()
     if len(text) > limit:
-        raise sub.error(f"is longer than {limit} characters")
+        raise sub.error(_TOO_LONG, limit=limit)
     return text
 
 
@@ -145,17 +201,21 @@ def _vessel_and_compass(doc: Field) -> tuple[Vessel, Compass]:
     vessel_doc = doc["vessel"]
     name = _text(vessel_doc, "name")
     if not name:
-        raise InputError(vessel_doc._child_path("name"), "a vessel needs a name")
+        raise InputError(
+            vessel_doc._child_path("name"), QT_TRANSLATE_NOOP("InputError", "a vessel needs a name")
+        )
     try:
         imo = check_imo(_text(vessel_doc, "imo"))
     except InputError as error:
-        raise InputError(vessel_doc._child_path("imo"), error.message) from None
+        raise error.with_field(vessel_doc._child_path("imo")) from None
     vessel = Vessel(name, imo, _text(vessel_doc, "call_sign"))
     compass_doc = doc["compass"]
     position = _text(compass_doc, "position").lower() or "standard"
     if position not in COMPASS_POSITIONS:
         raise InputError(
-            compass_doc._child_path("position"), f"must be one of {', '.join(COMPASS_POSITIONS)}"
+            compass_doc._child_path("position"),
+            MUST_BE_ONE_OF,
+            choices=", ".join(COMPASS_POSITIONS),
         )
     compass = Compass(
         None,
@@ -224,6 +284,9 @@ def _observation_json(o: Observation) -> dict[str, Any]:
     return item
 
 
+# a template without values: its braces are as written
+_NOT_AN_OBJECT = QT_TRANSLATE_NOOP("InputError", "expected an object {…}")
+
 _READ_ERRORS = (KeyError, TypeError, ValueError, OverflowError, AttributeError, IndexError)
 
 
@@ -249,10 +312,21 @@ def _read_update(field: Field) -> UpdateRecord:
             _coefficient_pair(field[key])
     for key in ("table_change", "tolerance"):
         if field.has(key):
-            field[key].bounded(0.0, 180.0, "1.0", "an angle in degrees")
+            field[key].bounded(
+                0.0,
+                180.0,
+                "1.0",
+                "an angle in degrees",
+                message=QT_TRANSLATE_NOOP(
+                    "InputError",
+                    "{value:g} is outside {low:g}–{high:g} for an angle in degrees; "
+                    "write it like {example}",
+                ),
+            )
     if field.has("adjusted") and not isinstance(field["adjusted"].value, bool):
         raise field["adjusted"].error(
-            f"expected true or false, got {describe_kind(field['adjusted'].value)}"
+            QT_TRANSLATE_NOOP("InputError", "expected true or false, got {kind}"),
+            kind=describe_kind(field["adjusted"].value),
         )
     check = field.get("check")
     if check is not None:
@@ -263,18 +337,23 @@ def _read_update(field: Field) -> UpdateRecord:
             check["deviation"].deviation()
         if check.has("confirmed") and not isinstance(check["confirmed"].value, bool):
             raise check["confirmed"].error(
-                f"expected true, false or null, got {describe_kind(check['confirmed'].value)}"
+                QT_TRANSLATE_NOOP("InputError", "expected true, false or null, got {kind}"),
+                kind=describe_kind(check["confirmed"].value),
             )
     if field.has("source"):
         _text(field, "source")
     try:
         record = UpdateRecord.from_dict(field.value)
     except _READ_ERRORS as error:
-        raise field.error(f"is not a single-heading update record: {_reason(error)}") from None
+        raise field.error(_NOT_A_RECORD["update"], reason=_reason(error)) from None
     for item in fields(record):
         value = getattr(record, item.name)
         if isinstance(value, float) and not math.isfinite(value):
-            raise field.error(f"{item.name} must be a finite number, got {value!r}")
+            raise field.error(
+                QT_TRANSLATE_NOOP("InputError", "{name} must be a finite number, got {value!r}"),
+                name=item.name,
+                value=value,
+            )
     return record
 
 
@@ -283,7 +362,13 @@ def _coefficient_pair(field: Field) -> None:
         sub = field[name]
         value = sub.number("2.5")
         if abs(value) > MAX_COEFFICIENT_DEG:
-            raise sub.error(f"{value:g}° is not a deviation coefficient; write degrees, like 2.5")
+            raise sub.error(
+                QT_TRANSLATE_NOOP(
+                    "InputError",
+                    "{value:g}° is not a deviation coefficient; write degrees, like 2.5",
+                ),
+                value=value,
+            )
 
 
 MAX_MAGNETS = 100
@@ -309,16 +394,46 @@ def _read_correctors(field: Field | None) -> Correctors:
     try:
         return Correctors.from_dict(field.value)
     except _READ_ERRORS as error:
-        raise field.error(f"is not a record of corrector positions: {_reason(error)}") from None
+        raise field.error(_NOT_A_RECORD["correctors"], reason=_reason(error)) from None
 
 
 # what each text of the conditions may hold (the printed card wraps them; longer is no card's note)
 _CONDITION_TEXTS = {"position": 400, "delta_source": 400, "circuits": 1000, "remarks": 4000}
 # the numbers, each with its limits (as CardConditions checks them), an example and what it is
+# (the message saying so, for the translator)
 _CONDITION_NUMBERS = {
-    "field_h_ut": (0.0, 100.0, "18.5", "the horizontal intensity H in µT"),
-    "field_z_ut": (-100.0, 100.0, "45.2", "the vertical intensity Z in µT"),
-    "dip_deg": (-90.0, 90.0, "67.5", "the dip in degrees"),
+    "field_h_ut": (
+        0.0,
+        100.0,
+        "18.5",
+        "the horizontal intensity H in µT",
+        QT_TRANSLATE_NOOP(
+            "InputError",
+            "{value:g} is outside {low:g}–{high:g} for the horizontal intensity H in µT; "
+            "write it like {example}",
+        ),
+    ),
+    "field_z_ut": (
+        -100.0,
+        100.0,
+        "45.2",
+        "the vertical intensity Z in µT",
+        QT_TRANSLATE_NOOP(
+            "InputError",
+            "{value:g} is outside {low:g}–{high:g} for the vertical intensity Z in µT; "
+            "write it like {example}",
+        ),
+    ),
+    "dip_deg": (
+        -90.0,
+        90.0,
+        "67.5",
+        "the dip in degrees",
+        QT_TRANSLATE_NOOP(
+            "InputError",
+            "{value:g} is outside {low:g}–{high:g} for the dip in degrees; write it like {example}",
+        ),
+    ),
 }
 _CONDITION_KEYS = frozenset({*_CONDITION_TEXTS, *_CONDITION_NUMBERS, "variation_deg"})
 
@@ -338,13 +453,16 @@ def read_conditions(field: Field | None) -> CardConditions:
     if unknown:
         raise InputError(
             field._child_path(unknown[0]),
-            f"is not a condition of a card (they are {', '.join(sorted(_CONDITION_KEYS))})",
+            QT_TRANSLATE_NOOP("InputError", "is not a condition of a card (they are {keys})"),
+            keys=", ".join(sorted(_CONDITION_KEYS)),
         )
     texts = {key: _text(field, key, limit) for key, limit in _CONDITION_TEXTS.items()}
     numbers: dict[str, float | None] = {}
-    for key, (low, high, example, what) in _CONDITION_NUMBERS.items():
+    for key, (low, high, example, what, message) in _CONDITION_NUMBERS.items():
         sub = field.get(key)
-        numbers[key] = None if sub is None else sub.bounded(low, high, example, what)
+        numbers[key] = (
+            None if sub is None else sub.bounded(low, high, example, what, message=message)
+        )
     variation = field.get("variation_deg")
     if variation is not None:
         variation._angle_type()  # a number, or an angle as typed: "3.5E", "1°30'W"
@@ -367,7 +485,7 @@ def read_conditions(field: Field | None) -> CardConditions:
     except (
         InputError
     ) as error:  # checked above; kept at its path should CardConditions grow stricter
-        raise InputError(field._child_path(error.field), error.message) from None
+        raise error.with_field(field._child_path(error.field)) from None
 
 
 MAX_CARD_NUMBER = 1_000_000
@@ -378,7 +496,8 @@ def card_from_document(doc: Field) -> IssuedCard:
     doc._object()
     if doc.has("format") and doc["format"].value != CARD_FORMAT:
         raise doc["format"].error(
-            f"this is a {short_repr(doc['format'].value)} file, not a deviation card"
+            QT_TRANSLATE_NOOP("InputError", "this is a {text} file, not a deviation card"),
+            text=short_repr(doc["format"].value),
         )
     _check_version(doc, "card")
     vessel, compass = _vessel_and_compass(doc)
@@ -387,7 +506,7 @@ def card_from_document(doc: Field) -> IssuedCard:
     lam = read_lambda(doc["lambda"]) if doc.has("lambda") else None
     kind = _text(doc, "kind") or "imported"
     if kind not in CARD_KINDS:
-        raise doc["kind"].error(f"must be one of {', '.join(CARD_KINDS)}")
+        raise doc["kind"].error(MUST_BE_ONE_OF, choices=", ".join(CARD_KINDS))
     update = _read_update(doc["update"]) if doc.has("update") else None
     correctors = _read_correctors(doc.get("correctors"))
     conditions = read_conditions(doc.get("conditions"))
@@ -412,7 +531,7 @@ def card_from_document(doc: Field) -> IssuedCard:
     except InputError:
         raise
     except _READ_ERRORS as error:
-        raise doc.error(f"is not a deviation card: {_reason(error)}") from None
+        raise doc.error(_NOT_A_RECORD["card"], reason=_reason(error)) from None
     observations: tuple[Observation, ...] = ()
     if doc.has("observations"):
         observations = tuple(read_observations(doc["observations"], deviation=False, force=False))
@@ -492,13 +611,38 @@ def _coordinate(field: Field, latitude: bool) -> float:
     value = field.value
     if isinstance(value, str):
         if len(value) > _POSITION_TEXT_LIMIT:
-            raise field.error(f"is longer than {_POSITION_TEXT_LIMIT} characters")
+            raise field.error(_TOO_LONG, limit=_POSITION_TEXT_LIMIT)
         read = parse_latitude if latitude else parse_longitude
         return read(value, field.path)
-    limit = 90.0 if latitude else 180.0
-    example = "53.43" if latitude else "14.55"
-    what = "a latitude in degrees, north +" if latitude else "a longitude in degrees, east +"
-    return field.bounded(-limit, limit, example, what) + 0.0
+    if latitude:
+        return (
+            field.bounded(
+                -90.0,
+                90.0,
+                "53.43",
+                "a latitude in degrees, north +",
+                message=QT_TRANSLATE_NOOP(
+                    "InputError",
+                    "{value:g} is outside {low:g}–{high:g} for a latitude in degrees, north +; "
+                    "write it like {example}",
+                ),
+            )
+            + 0.0
+        )
+    return (
+        field.bounded(
+            -180.0,
+            180.0,
+            "14.55",
+            "a longitude in degrees, east +",
+            message=QT_TRANSLATE_NOOP(
+                "InputError",
+                "{value:g} is outside {low:g}–{high:g} for a longitude in degrees, east +; "
+                "write it like {example}",
+            ),
+        )
+        + 0.0
+    )
 
 
 def _read_position(field: Field) -> Position:
@@ -506,17 +650,24 @@ def _read_position(field: Field) -> Position:
     value = field.value
     if isinstance(value, str):
         if len(value) > _POSITION_TEXT_LIMIT:
-            raise field.error(f"is longer than {_POSITION_TEXT_LIMIT} characters")
+            raise field.error(_TOO_LONG, limit=_POSITION_TEXT_LIMIT)
         return parse_position(value, field.path)
     if not isinstance(value, dict):
         raise field.error(
-            f'expected {{"lat": 53.43, "lon": 14.55}} or a text like {POSITION_EXAMPLE}, '
-            f"got {describe_kind(value)}"
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                'expected {{"lat": 53.43, "lon": 14.55}} or a text like {example}, got {kind}',
+            ),
+            example=POSITION_EXAMPLE,
+            kind=describe_kind(value),
         )
     # a misspelt key ("lng") is refused rather than dropped with its value
     unknown = sorted(str(key) for key in value if key not in _POSITION_KEYS)
     if unknown:
-        raise InputError(field._child_path(unknown[0]), "is not part of a position (lat, lon)")
+        raise InputError(
+            field._child_path(unknown[0]),
+            QT_TRANSLATE_NOOP("InputError", "is not part of a position (lat, lon)"),
+        )
     return Position(_coordinate(field["lat"], True), _coordinate(field["lon"], False))
 
 
@@ -527,9 +678,13 @@ def _read_observed(field: Field) -> dt.datetime:
     hour or more off, 15° of the sun's hour angle for each.
     """
     if isinstance(field.value, str) and len(field.value) > _POSITION_TEXT_LIMIT:
-        raise field.error(f"is longer than {_POSITION_TEXT_LIMIT} characters")
+        raise field.error(_TOO_LONG, limit=_POSITION_TEXT_LIMIT)
     if not isinstance(field.value, str):
-        raise field.error(f"expected a time like {TIME_EXAMPLE}, got {describe_kind(field.value)}")
+        raise field.error(
+            QT_TRANSLATE_NOOP("InputError", "expected a time like {example}, got {kind}"),
+            example=TIME_EXAMPLE,
+            kind=describe_kind(field.value),
+        )
     return parse_utc(field.value, field.path, assume_utc=False)
 
 
@@ -537,18 +692,27 @@ def survey_from_document(doc: Field) -> SurveyRecord:
     """Read a survey document; without a ``log``, its ``observations`` become the log."""
     if not doc.has("format") or doc["format"].value != SURVEY_FORMAT:
         found = doc["format"].value if doc.has("format") else "no format"
-        raise doc.error(f"this is not a compass_gui survey file ({short_repr(found)})")
+        raise doc.error(
+            QT_TRANSLATE_NOOP("InputError", "this is not a compass_gui survey file ({text})"),
+            text=short_repr(found),
+        )
     _check_version(doc, "survey")
     vessel, compass = _vessel_and_compass(doc)
     kind = _text(doc, "kind")
     if kind not in ("full", "lambda", "update"):
-        raise InputError("kind", "must be full, lambda or update")
+        raise InputError(
+            QT_TRANSLATE_NOOP("InputField", "kind"),
+            QT_TRANSLATE_NOOP("InputError", "must be full, lambda or update"),
+        )
     status = _text(doc, "status") or "finished"
     if status not in ("open", "finished", "abandoned"):
-        raise InputError("status", "must be open, finished or abandoned")
+        raise InputError(
+            QT_TRANSLATE_NOOP("InputField", "status"),
+            QT_TRANSLATE_NOOP("InputError", "must be open, finished or abandoned"),
+        )
     state = doc.get("state")
     if state is not None and not isinstance(state.value, dict):
-        raise state.error("expected an object {…}")
+        raise state.error(_NOT_AN_OBJECT)
     survey = Survey(
         compass_id=None,
         kind=kind,  # type: ignore[arg-type]
@@ -564,19 +728,23 @@ def survey_from_document(doc: Field) -> SurveyRecord:
             early = survey.finished < survey.started
         except TypeError:  # one with a time zone, one without
             raise doc["finished"].error(
-                "give both times with a time zone, or both without"
+                QT_TRANSLATE_NOOP("InputError", "give both times with a time zone, or both without")
             ) from None
         if early:
             raise doc["finished"].error(
-                f"{survey.finished.isoformat()} is before the survey started "
-                f"({survey.started.isoformat()}); check the times"
+                QT_TRANSLATE_NOOP(
+                    "InputError",
+                    "{finished} is before the survey started ({started}); check the times",
+                ),
+                finished=survey.finished.isoformat(),
+                started=survey.started.isoformat(),
             )
     log: list[LogObservation] = []
     if doc.has("log"):
         for item in doc["log"].items():
             inputs = item.get("inputs")
             if inputs is not None and not isinstance(inputs.value, dict):
-                raise inputs.error("expected an object {…}")
+                raise inputs.error(_NOT_AN_OBJECT)
             forces = [read_force(f) for f in item["forces"].items()] if item.has("forces") else []
             log.append(
                 LogObservation(

@@ -18,11 +18,13 @@ from typing import Any, Literal
 
 from compass_gui.core.coefficients import ExactCoefficients
 from compass_gui.core.errors import InputError
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP, format_text, translate
 from compass_gui.core.model import DeviationModel
 from compass_gui.core.position import Position
 from compass_gui.core.swing import Observation
 
 __all__ = [
+    "red_end_text",
     "CARD_KINDS",
     "COMPASS_POSITIONS",
     "CompassPosition",
@@ -54,6 +56,9 @@ CARD_KINDS: tuple[CardKind, ...] = ("full", "update", "lambda", "imported")
 SurveyKind = Literal["full", "lambda", "update"]
 SurveyStatus = Literal["open", "finished", "abandoned"]
 
+# The message of a value that is not one of its codes (the codes are given as they are stored).
+MUST_BE_ONE_OF = QT_TRANSLATE_NOOP("InputError", "must be one of {choices}")
+
 
 def check_imo(imo: str) -> str:
     """Validate an IMO ship number (7 digits, the last a check digit); '' is allowed.
@@ -67,12 +72,20 @@ def check_imo(imo: str) -> str:
     if not text:
         return ""
     if not re.fullmatch(r"\d{7}", text):
-        raise InputError("IMO number", f"{imo!r} is not seven digits, like 9074729")
+        raise InputError(
+            QT_TRANSLATE_NOOP("InputField", "IMO number"),
+            QT_TRANSLATE_NOOP("InputError", "{text!r} is not seven digits, like 9074729"),
+            text=imo,
+        )
     total = sum(
         int(digit) * weight for digit, weight in zip(text[:6], range(7, 1, -1), strict=True)
     )
     if total % 10 != int(text[6]):
-        raise InputError("IMO number", f"{text} fails its check digit; check the number")
+        raise InputError(
+            QT_TRANSLATE_NOOP("InputField", "IMO number"),
+            QT_TRANSLATE_NOOP("InputError", "{number} fails its check digit; check the number"),
+            number=text,
+        )
     return text
 
 
@@ -101,7 +114,34 @@ class Vessel(_Stored):
 
     def __post_init__(self) -> None:
         if not self.name.strip():
-            raise InputError("vessel name", "a vessel needs a name")
+            raise InputError(
+                QT_TRANSLATE_NOOP("InputField", "vessel name"),
+                QT_TRANSLATE_NOOP("InputError", "a vessel needs a name"),
+            )
+
+
+# Names as a navigator says them (context "Records": what the records say of themselves).
+_COMPASS_NAMES = {
+    "standard": QT_TRANSLATE_NOOP("Records", "Standard compass"),
+    "steering": QT_TRANSLATE_NOOP("Records", "Steering compass"),
+    "spare": QT_TRANSLATE_NOOP("Records", "Spare compass"),
+}
+_RED_ENDS = {
+    "forward": QT_TRANSLATE_NOOP("Records", "red end forward"),
+    "aft": QT_TRANSLATE_NOOP("Records", "red end aft"),
+    "starboard": QT_TRANSLATE_NOOP("Records", "red end starboard"),
+    "port": QT_TRANSLATE_NOOP("Records", "red end port"),
+    "up": QT_TRANSLATE_NOOP("Records", "red end up"),
+    "down": QT_TRANSLATE_NOOP("Records", "red end down"),
+}
+
+
+def red_end_text(direction: str) -> str:
+    """``red end forward``: which way a corrector's red ends point, in the installed language."""
+    known = _RED_ENDS.get(direction)
+    if known:
+        return translate("Records", known)
+    return format_text(translate("Records", "red end {direction}"), direction=direction)
 
 
 @dataclass(frozen=True)
@@ -117,13 +157,26 @@ class Compass(_Stored):
 
     def __post_init__(self) -> None:
         if self.position not in COMPASS_POSITIONS:
-            raise InputError("compass position", f"must be one of {', '.join(COMPASS_POSITIONS)}")
+            raise InputError(
+                QT_TRANSLATE_NOOP("InputField", "compass position"),
+                MUST_BE_ONE_OF,
+                choices=", ".join(COMPASS_POSITIONS),
+            )
+
+    @property
+    def name(self) -> str:
+        """``Standard compass`` — its position as a navigator names it, in the installed language."""
+        known = _COMPASS_NAMES.get(self.position)
+        return translate("Records", known) if known else f"{self.position.capitalize()} compass"
 
     @property
     def label(self) -> str:
-        """``Standard compass, S/N 1234`` — as a navigator names it."""
-        name = f"{self.position.capitalize()} compass"
-        return f"{name}, S/N {self.serial}" if self.serial else name
+        """``Standard compass, S/N 1234`` — as a navigator names it, in the installed language."""
+        if not self.serial:
+            return self.name
+        return format_text(
+            translate("Records", "{name}, S/N {serial}"), name=self.name, serial=self.serial
+        )
 
 
 @dataclass(frozen=True)
@@ -153,13 +206,14 @@ class MagnetSet:
         )
 
     def describe(self) -> str:
+        """``2 × 10 cm, tray 3, red end forward``, in the installed language."""
         if self.count == 0:
-            return "none"
+            return translate("Records", "none")
         parts = [f"{self.count} × {self.size}".strip(" ×") if self.size else f"{self.count}"]
         if self.position:
             parts.append(self.position)
         if self.red_end:
-            parts.append(f"red end {self.red_end}")
+            parts.append(red_end_text(self.red_end))
         return ", ".join(parts)
 
 
@@ -198,7 +252,13 @@ class CardConditions:
         for name, (low, high) in limits.items():
             value = getattr(self, name)
             if value is not None and not (math.isfinite(value) and low <= value <= high):
-                raise InputError(name, f"{value!r} is not between {low:g} and {high:g}")
+                raise InputError(
+                    name,
+                    QT_TRANSLATE_NOOP("InputError", "{value} is not between {low:g} and {high:g}"),
+                    value=value,
+                    low=low,
+                    high=high,
+                )
 
     @property
     def empty(self) -> bool:
@@ -334,29 +394,42 @@ class UpdateRecord:
         return self.verdict in ("within", "restored")
 
     def describe(self) -> str:
-        """The verdict in plain words, as the card and the report print it."""
-        off = f"{self.off_by_deg:.1f}° (tolerance {self.tolerance:g}°)"
-        return {
-            "within": f"Within tolerance: the card was off by at most {off}; no adjustment.",
-            "restored": (
-                f"B and C restored with the correctors (ΔB {self.delta_B_deg:+.1f}°, "
-                f"ΔC {self.delta_C_deg:+.1f}°); the check observation confirms the card."
+        """The verdict in plain words, as the card and the report print it (installed language)."""
+        templates = {
+            "within": QT_TRANSLATE_NOOP(
+                "Records",
+                "Within tolerance: the card was off by at most {off:.1f}° (tolerance {tolerance:g}°); "
+                "no adjustment.",
             ),
-            "unchecked": (
-                f"B and C restored with the correctors (ΔB {self.delta_B_deg:+.1f}°, "
-                f"ΔC {self.delta_C_deg:+.1f}°), NOT yet confirmed by a check observation: "
-                "validity not extended."
+            "restored": QT_TRANSLATE_NOOP(
+                "Records",
+                "B and C restored with the correctors (ΔB {dB:+.1f}°, ΔC {dC:+.1f}°); "
+                "the check observation confirms the card.",
             ),
-            "not_adjusted": (
-                f"THE COMPASS NEEDS ADJUSTING: the card in force was off by up to {off}; "
-                "the correctors were not moved, this table has B and C as found. "
-                "Validity not extended."
+            "unchecked": QT_TRANSLATE_NOOP(
+                "Records",
+                "B and C restored with the correctors (ΔB {dB:+.1f}°, ΔC {dC:+.1f}°), "
+                "NOT yet confirmed by a check observation: validity not extended.",
             ),
-            "check_failed": (
+            "not_adjusted": QT_TRANSLATE_NOOP(
+                "Records",
+                "THE COMPASS NEEDS ADJUSTING: the card in force was off by up to {off:.1f}° "
+                "(tolerance {tolerance:g}°); the correctors were not moved, this table has B and C "
+                "as found. Validity not extended.",
+            ),
+            "check_failed": QT_TRANSLATE_NOOP(
+                "Records",
                 "The check observation does NOT confirm the card: swing the ship. "
-                "Validity not extended."
+                "Validity not extended.",
             ),
-        }[self.verdict]
+        }
+        return format_text(
+            translate("Records", templates[self.verdict]),
+            off=self.off_by_deg,
+            tolerance=self.tolerance,
+            dB=self.delta_B_deg,
+            dC=self.delta_C_deg,
+        )
 
     def as_dict(self) -> dict[str, Any]:
         return {
@@ -454,9 +527,17 @@ class Card(_Stored):
 
     def __post_init__(self) -> None:
         if self.kind not in CARD_KINDS:
-            raise InputError("card kind", f"must be one of {', '.join(CARD_KINDS)}")
+            raise InputError(
+                QT_TRANSLATE_NOOP("InputField", "card kind"),
+                MUST_BE_ONE_OF,
+                choices=", ".join(CARD_KINDS),
+            )
         if self.lam is not None and not (math.isfinite(self.lam) and 0.0 < self.lam < 2.0):
-            raise InputError("lambda", f"λ = {self.lam:g} is not a shielding coefficient")
+            raise InputError(
+                QT_TRANSLATE_NOOP("InputField", "lambda"),
+                QT_TRANSLATE_NOOP("InputError", "λ = {value:g} is not a shielding coefficient"),
+                value=self.lam,
+            )
 
     def age_days(self, today: dt.date) -> int:
         return (today - self.issued).days
@@ -504,7 +585,12 @@ class LogObservation(_Stored):
 
     def __post_init__(self) -> None:
         if self.observed is not None and self.observed.tzinfo is None:
-            raise InputError("observed", "the time of an observation must carry its zone (UTC)")
+            raise InputError(
+                QT_TRANSLATE_NOOP("InputField", "observed"),
+                QT_TRANSLATE_NOOP(
+                    "InputError", "the time of an observation must carry its zone (UTC)"
+                ),
+            )
 
     @property
     def force(self) -> float | None:
@@ -567,17 +653,34 @@ class CompassCheck(_Stored):
 
     def __post_init__(self) -> None:
         if self.observed.tzinfo is None:
-            raise InputError("observed", "the time of a check must carry its zone (UTC)")
+            raise InputError(
+                QT_TRANSLATE_NOOP("InputField", "observed"),
+                QT_TRANSLATE_NOOP("InputError", "the time of a check must carry its zone (UTC)"),
+            )
         if self.source not in CHECK_SOURCES:
-            raise InputError("source", f"must be one of {', '.join(CHECK_SOURCES)}")
+            raise InputError(
+                QT_TRANSLATE_NOOP("InputField", "source"),
+                MUST_BE_ONE_OF,
+                choices=", ".join(CHECK_SOURCES),
+            )
         for name in ("compass_deg", "deviation_deg"):
             value = getattr(self, name)
             if not math.isfinite(value):
-                raise InputError(name, f"{value!r} is not a number")
+                raise InputError(
+                    name, QT_TRANSLATE_NOOP("InputError", "{value} is not a number"), value=value
+                )
         if not 0.0 <= self.compass_deg < 360.0:
-            raise InputError("compass heading", f"{self.compass_deg:g}° is outside 0–360°")
+            raise InputError(
+                QT_TRANSLATE_NOOP("InputField", "compass heading"),
+                QT_TRANSLATE_NOOP("InputError", "{value:g}° is outside 0–360°"),
+                value=self.compass_deg,
+            )
         if abs(self.deviation_deg) > 90.0:
-            raise InputError("deviation", f"{self.deviation_deg:g}° is beyond ±90°")
+            raise InputError(
+                QT_TRANSLATE_NOOP("InputField", "deviation"),
+                QT_TRANSLATE_NOOP("InputError", "{value:g}° is beyond ±90°"),
+                value=self.deviation_deg,
+            )
 
     @property
     def force(self) -> float | None:

@@ -25,6 +25,7 @@ from typing import Literal
 
 from compass_gui.core.angles import format_deviation, format_heading, wrap180, wrap360
 from compass_gui.core.errors import InputError
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP
 
 __all__ = [
     "SOURCES",
@@ -40,6 +41,15 @@ __all__ = [
 Source = Literal["transit", "object", "gyro", "gnss", "direct", "celestial"]
 SOURCES: tuple[Source, ...] = ("transit", "object", "gyro", "gnss", "direct", "celestial")
 _PLAUSIBLE_DEG = 90.0
+# The field an implausible deviation is said of: the observation's source
+_SOURCE_FIELDS: dict[Source, str] = {
+    "transit": QT_TRANSLATE_NOOP("InputField", "transit"),
+    "object": QT_TRANSLATE_NOOP("InputField", "object"),
+    "gyro": QT_TRANSLATE_NOOP("InputField", "gyro"),
+    "gnss": QT_TRANSLATE_NOOP("InputField", "gnss"),
+    "direct": QT_TRANSLATE_NOOP("InputField", "direct"),
+    "celestial": QT_TRANSLATE_NOOP("InputField", "celestial"),
+}
 
 
 @dataclass(frozen=True)
@@ -54,16 +64,24 @@ class Reduction:
 
 def _checked(value: float, name: str) -> float:
     if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
-        raise InputError(name, f"expected a finite number, got {value!r}")
+        raise InputError(
+            name,
+            QT_TRANSLATE_NOOP("InputError", "expected a finite number, got {value!r}"),
+            value=value,
+        )
     return float(value)
 
 
 def _result(deviation: float, source: Source, inputs: dict[str, float], formula: str) -> Reduction:
     if abs(deviation) > _PLAUSIBLE_DEG:
         raise InputError(
-            source,
-            f"these readings give a deviation of {deviation:+.1f}°, which no compass has; "
-            "check the bearings and the sign of the variation",
+            _SOURCE_FIELDS[source],
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "these readings give a deviation of {deviation:+.1f}°, which no compass has; "
+                "check the bearings and the sign of the variation",
+            ),
+            deviation=deviation,
         )
     return Reduction(source, deviation + 0.0, inputs, f"{formula} = {format_deviation(deviation)}")
 
@@ -78,7 +96,7 @@ def _true_minus_compass(
 ) -> Reduction:
     """δ = (true − variation) − compass, for a bearing (transit, object) or a heading (GNSS)."""
     true_value = wrap360(_checked(true, names[0]))
-    var = _checked(variation, "variation")
+    var = _checked(variation, QT_TRANSLATE_NOOP("InputField", "variation"))
     compass_value = wrap360(_checked(compass, names[1]))
     deviation = wrap180(true_value - var - compass_value)
     formula = (
@@ -95,7 +113,10 @@ def from_transit(
     """δ from a leading line: its true bearing (chart), the variation, its compass bearing."""
     return _true_minus_compass(
         "transit",
-        ("true_bearing", "compass_bearing"),
+        (
+            QT_TRANSLATE_NOOP("InputField", "true_bearing"),
+            QT_TRANSLATE_NOOP("InputField", "compass_bearing"),
+        ),
         ("true bearing", "compass bearing"),
         true_bearing_deg,
         variation_deg,
@@ -145,10 +166,10 @@ def from_gyro(
     The gyro error is what is added to the gyro's reading (true = GH + error):
     positive when the gyro reads low.
     """
-    gh = wrap360(_checked(gyro_heading_deg, "gyro_heading"))
-    ge = _checked(gyro_error_deg, "gyro_error")
-    var = _checked(variation_deg, "variation")
-    ch = wrap360(_checked(compass_heading_deg, "compass_heading"))
+    gh = wrap360(_checked(gyro_heading_deg, QT_TRANSLATE_NOOP("InputField", "gyro_heading")))
+    ge = _checked(gyro_error_deg, QT_TRANSLATE_NOOP("InputField", "gyro_error"))
+    var = _checked(variation_deg, QT_TRANSLATE_NOOP("InputField", "variation"))
+    ch = wrap360(_checked(compass_heading_deg, QT_TRANSLATE_NOOP("InputField", "compass_heading")))
     deviation = wrap180(gh + ge - var - ch)
     formula = (
         f"δ = (gyro heading + gyro error − variation) − compass heading = ({format_heading(gh)} + ({format_deviation(ge)}) "
@@ -164,7 +185,10 @@ def from_gnss(
     """δ from a satellite compass's true heading: MH = TH − d; δ = MH − CH."""
     return _true_minus_compass(
         "gnss",
-        ("true_heading", "compass_heading"),
+        (
+            QT_TRANSLATE_NOOP("InputField", "true_heading"),
+            QT_TRANSLATE_NOOP("InputField", "compass_heading"),
+        ),
         ("true heading", "compass heading"),
         true_heading_deg,
         variation_deg,
@@ -174,5 +198,5 @@ def from_gnss(
 
 def direct(deviation_deg: float) -> Reduction:
     """A deviation typed in as it is."""
-    deviation = _checked(deviation_deg, "deviation")
+    deviation = _checked(deviation_deg, QT_TRANSLATE_NOOP("InputField", "deviation"))
     return _result(deviation, "direct", {"deviation": deviation}, "δ")

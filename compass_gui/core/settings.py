@@ -11,12 +11,9 @@ import json
 from dataclasses import dataclass
 from typing import Any, Generic, TypeVar
 
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP
+
 T = TypeVar("T", int, float, str)
-
-
-def QT_TRANSLATE_NOOP(context: str, text: str) -> str:  # noqa: N802 - the name lupdate looks for
-    """Mark a text for translation where Qt is not imported; the UI translates it."""
-    return text
 
 
 @dataclass(frozen=True)
@@ -55,26 +52,25 @@ class Setting(Generic[T]):
             return self.default
 
 
-_C = "settings"
 TABLE_STEP = Setting(
     "table_step",
     int,
     10,
-    QT_TRANSLATE_NOOP(_C, "Step of the deviation table (degrees)"),
+    QT_TRANSLATE_NOOP("settings", "Step of the deviation table (degrees)"),
     choices=(10, 15),
 )
 ANGLE_FORMAT = Setting(
     "angle_format",
     str,
     "decimal",
-    QT_TRANSLATE_NOOP(_C, "Show angles as decimal degrees or degrees and minutes"),
+    QT_TRANSLATE_NOOP("settings", "Show angles as decimal degrees or degrees and minutes"),
     choices=("decimal", "dm"),
 )
 CARD_AGE_LIMIT_DAYS = Setting(
     "card_age_limit_days",
     int,
     365,
-    QT_TRANSLATE_NOOP(_C, "A card older than this many days is marked old"),
+    QT_TRANSLATE_NOOP("settings", "A card older than this many days is marked old"),
     minimum=1,
     maximum=3650,
 )
@@ -82,7 +78,9 @@ DRIFT_TOLERANCE_DEG = Setting(
     "drift_tolerance_deg",
     float,
     1.0,
-    QT_TRANSLATE_NOOP(_C, "Mark a coefficient that moved more than this between cards (degrees)"),
+    QT_TRANSLATE_NOOP(
+        "settings", "Mark a coefficient that moved more than this between cards (degrees)"
+    ),
     minimum=0.1,
     maximum=20.0,
 )
@@ -90,7 +88,7 @@ RESIDUAL_TOLERANCE_DEG = Setting(
     "residual_tolerance_deg",
     float,
     3.0,
-    QT_TRANSLATE_NOOP(_C, "Largest residual deviation of a compensated compass (degrees)"),
+    QT_TRANSLATE_NOOP("settings", "Largest residual deviation of a compensated compass (degrees)"),
     minimum=0.5,
     maximum=10.0,
 )
@@ -98,7 +96,9 @@ UPDATE_TOLERANCE_DEG = Setting(
     "update_tolerance_deg",
     float,
     1.0,
-    QT_TRANSLATE_NOOP(_C, "A single-heading update within this needs no adjustment (degrees)"),
+    QT_TRANSLATE_NOOP(
+        "settings", "A single-heading update within this needs no adjustment (degrees)"
+    ),
     minimum=0.1,
     maximum=5.0,
 )
@@ -107,30 +107,48 @@ PROVISIONAL_VALIDITY_DAYS = Setting(
     int,
     0,
     QT_TRANSLATE_NOOP(
-        _C,
+        "settings",
         "An update that leaves the compass out of tolerance: valid this many days (0: the card's own expiry)",
     ),
     minimum=0,
     maximum=365,
 )
 OBSERVER = Setting(
-    "observer", str, "", QT_TRANSLATE_NOOP(_C, "Observer's or adjuster's name, put on new cards")
+    "observer",
+    str,
+    "",
+    QT_TRANSLATE_NOOP("settings", "Observer's or adjuster's name, put on new cards"),
 )
 PALETTE = Setting(
     "palette",
     str,
     "day",
-    QT_TRANSLATE_NOOP(_C, "Colours: day, dusk or night"),
+    QT_TRANSLATE_NOOP("settings", "Colours: day, dusk or night"),
     choices=("day", "dusk", "night"),
 )
 PAPER = Setting(
-    "paper", str, "A4", QT_TRANSLATE_NOOP(_C, "Paper size for printing"), choices=("A4", "Letter")
+    "paper",
+    str,
+    "A4",
+    QT_TRANSLATE_NOOP("settings", "Paper size for printing"),
+    choices=("A4", "Letter"),
+)
+# The language of the program and of what it prints; empty: the system's (English if it is
+# none of these). Read at start-up: a change takes effect when the program starts again.
+LANGUAGE = Setting(
+    "language",
+    str,
+    "",
+    QT_TRANSLATE_NOOP(
+        "settings", "Language of the program and of what it prints (empty: the system's)"
+    ),
+    choices=("", "en", "ru", "pl"),
 )
 VALIDITY_DAYS = Setting(
     "validity_days",
     int,
     365,
-    QT_TRANSLATE_NOOP(_C, "How long a new card is valid (days)"),
+    QT_TRANSLATE_NOOP("settings", "How long a new card is valid (days)"),
     minimum=1,
     maximum=3650,
 )
@@ -141,14 +159,14 @@ FEED_SOURCE = Setting(
     "feed_source",
     str,
     "off",
-    QT_TRANSLATE_NOOP(_C, "Heading feed: off, UDP or a serial port"),
+    QT_TRANSLATE_NOOP("settings", "Heading feed: off, UDP or a serial port"),
     choices=("off", "udp", "serial"),
 )
 FEED_UDP_PORT = Setting(
     "feed_udp_port",
     int,
     10110,
-    QT_TRANSLATE_NOOP(_C, "Heading feed: UDP port"),
+    QT_TRANSLATE_NOOP("settings", "Heading feed: UDP port"),
     minimum=1,
     maximum=65535,
 )
@@ -157,17 +175,19 @@ FEED_UDP_ADDRESS = Setting(
     str,
     "0.0.0.0",
     QT_TRANSLATE_NOOP(
-        _C, "Heading feed: address to listen on, or an IEC 61162-450 multicast group"
+        "settings", "Heading feed: address to listen on, or an IEC 61162-450 multicast group"
     ),
 )
 FEED_SERIAL_PORT = Setting(
-    "feed_serial_port", str, "", QT_TRANSLATE_NOOP(_C, "Heading feed: serial port")
+    "feed_serial_port", str, "", QT_TRANSLATE_NOOP("settings", "Heading feed: serial port")
 )
 FEED_SERIAL_BAUD = Setting(
     "feed_serial_baud",
     int,
     4800,
-    QT_TRANSLATE_NOOP(_C, "Heading feed: baud rate (4800 for NMEA 0183, 38400 for high speed)"),
+    QT_TRANSLATE_NOOP(
+        "settings", "Heading feed: baud rate (4800 for NMEA 0183, 38400 for high speed)"
+    ),
     choices=(4800, 9600, 19200, 38400, 57600, 115200),
 )
 # Sending the true heading computed from the magnetic compass through the card (HDT, talker
@@ -176,20 +196,20 @@ FEED_SEND = Setting(
     "feed_send",
     int,
     0,
-    QT_TRANSLATE_NOOP(_C, "Send the corrected heading (HDT from the magnetic compass)"),
+    QT_TRANSLATE_NOOP("settings", "Send the corrected heading (HDT from the magnetic compass)"),
     choices=(0, 1),
 )
 FEED_SEND_ADDRESS = Setting(
     "feed_send_address",
     str,
     "127.0.0.1",
-    QT_TRANSLATE_NOOP(_C, "Send the corrected heading to this address"),
+    QT_TRANSLATE_NOOP("settings", "Send the corrected heading to this address"),
 )
 FEED_SEND_PORT = Setting(
     "feed_send_port",
     int,
     10111,
-    QT_TRANSLATE_NOOP(_C, "Send the corrected heading to this UDP port"),
+    QT_TRANSLATE_NOOP("settings", "Send the corrected heading to this UDP port"),
     minimum=1,
     maximum=65535,
 )
@@ -219,4 +239,5 @@ ALL_SETTINGS: tuple[Setting[Any], ...] = (
     OBSERVER,
     PALETTE,
     PAPER,
+    LANGUAGE,
 )

@@ -23,6 +23,7 @@ import numpy as np
 from compass_gui.core.angles import format_heading
 from compass_gui.core.coefficients import ExactCoefficients, ShieldingConstants
 from compass_gui.core.errors import InputError
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP, format_text, translate
 from compass_gui.core.model import DeviationModel, force_bracket
 from compass_gui.core.swing import Observation, check_lambda, fit_swing, heading_gaps
 
@@ -37,6 +38,7 @@ __all__ = [
 LAMBDA_REQUIRED_REL = 0.008  # the seed: λ to 0.8 % for the update to reach 0.5°
 _MAX_READING = 1e7  # a deflector's scale reads far below this
 _RATIO_LIMITS = (0.02, 10.0)  # H_k/H aboard: λh lies far inside this for any settled compass
+_OBSERVATIONS = QT_TRANSLATE_NOOP("InputField", "observations")
 
 
 @dataclass(frozen=True)
@@ -49,19 +51,31 @@ class ShoreReading:
 
 
 def shore_reading(
-    readings: float | Sequence[float], field_name: str = "shore_force"
+    readings: float | Sequence[float],
+    field_name: str = QT_TRANSLATE_NOOP("InputField", "shore_force"),
 ) -> ShoreReading:
     """Average one or several shore readings of the deflector."""
     values = [readings] if isinstance(readings, int | float) else list(readings)
     if not values:
-        raise InputError(field_name, "needs at least one reading of the deflector ashore")
+        raise InputError(
+            field_name,
+            QT_TRANSLATE_NOOP("InputError", "needs at least one reading of the deflector ashore"),
+        )
     array = np.asarray(values, dtype=float)
     if not np.all(np.isfinite(array)):
-        raise InputError(field_name, "every reading must be a finite number")
+        raise InputError(
+            field_name, QT_TRANSLATE_NOOP("InputError", "every reading must be a finite number")
+        )
     if np.any(array <= 0.0):
-        raise InputError(field_name, "a deflector reading must be positive")
+        raise InputError(
+            field_name, QT_TRANSLATE_NOOP("InputError", "a deflector reading must be positive")
+        )
     if np.any(array > _MAX_READING):
-        raise InputError(field_name, f"{float(array.max()):g} is no deflector reading")
+        raise InputError(
+            field_name,
+            QT_TRANSLATE_NOOP("InputError", "{value:g} is no deflector reading"),
+            value=float(array.max()),
+        )
     spread = float(array.std(ddof=1)) if array.size > 1 else None
     return ShoreReading(float(array.mean()), spread, int(array.size))
 
@@ -113,33 +127,53 @@ def fit_lambda(
     shore = shore_force if isinstance(shore_force, ShoreReading) else shore_reading(shore_force)
     with_force = [o for o in observations if o.force is not None]
     if not with_force:
-        raise InputError("observations", "no deflector readings aboard were given")
+        raise InputError(
+            _OBSERVATIONS,
+            QT_TRANSLATE_NOOP("InputError", "no deflector readings aboard were given"),
+        )
     compass = np.array([o.compass_deg for o in with_force])
     with np.errstate(over="ignore"):  # an overflow is an inf, refused just below
         ratio = np.array([o.force for o in with_force], dtype=float) / shore.mean
     low, high = _RATIO_LIMITS
     if not np.all((ratio >= low) & (ratio <= high)):
         raise InputError(
-            "observations",
-            f"the readings aboard must lie between {low:g} and {high:g} times the shore reading "
-            f"({shore.mean:g}); check that both are of the same deflector",
+            _OBSERVATIONS,
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "the readings aboard must lie between {low:g} and {high:g} times the shore "
+                "reading ({shore:g}); check that both are of the same deflector",
+            ),
+            low=low,
+            high=high,
+            shore=shore.mean,
         )
     lambda_mean = float(ratio.mean())
     warnings: list[str] = []
     distinct = np.unique(np.round(compass, 6))
     if distinct.size < 8 or heading_gaps(compass):
         warnings.append(
-            "the simplified formula (the mean of the readings) assumes eight evenly spread headings; "
-            f"these are {distinct.size} ({', '.join(format_heading(h, 0) for h in distinct)})"
+            format_text(
+                translate(
+                    "Shielding",
+                    "the simplified formula (the mean of the readings) assumes eight evenly spread "
+                    "headings; these are {count} ({headings})",
+                ),
+                count=int(distinct.size),
+                headings=", ".join(format_heading(h, 0) for h in distinct),
+            )
         )
 
     if coefficients is None:
         missing = [o for o in with_force if o.deviation_deg is None]
         if missing:
             raise InputError(
-                "observations",
-                f"the deviation on {format_heading(missing[0].compass_deg, 0)} is missing; "
-                "give the deviation on every heading, or the card's coefficients",
+                _OBSERVATIONS,
+                QT_TRANSLATE_NOOP(
+                    "InputError",
+                    "the deviation on {heading} is missing; give the deviation on every heading, "
+                    "or the card's coefficients",
+                ),
+                heading=format_heading(missing[0].compass_deg, 0),
             )
         # The residual-deviation tolerance is the swing's business, not λ's.
         fit = fit_swing(with_force, shore.mean, tolerance_deg=math.inf)
@@ -172,7 +206,7 @@ def fit_lambda(
         scatter = float(np.sum((ratio - lam * h) ** 2)) / (ratio.size - 1)
         lambda_std = math.sqrt(scatter / float(h @ h))
     else:
-        warnings.append("one heading gives λ but no estimate of its error")
+        warnings.append(translate("Shielding", "one heading gives λ but no estimate of its error"))
     return LambdaFit(
         lam, lambda_std, lambda_mean, "card", coefficients, shore, len(with_force), tuple(warnings)
     )

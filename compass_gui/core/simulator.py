@@ -26,6 +26,7 @@ import numpy as np
 from compass_gui.core.angles import wrap360_array
 from compass_gui.core.coefficients import ExactCoefficients, exact_from_poisson
 from compass_gui.core.errors import UnstableCompassError
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP
 
 __all__ = ["Ship", "ShipReadings"]
 
@@ -214,8 +215,11 @@ class Ship:
         turn = lifted[-1] - lifted[0]
         if not np.all(np.diff(lifted) > 0.0) or not math.isclose(turn, 2 * np.pi, abs_tol=1e-6):
             raise UnstableCompassError(
-                "this ship's compass cannot settle on every heading "
-                "(its heading does not increase steadily with the ship's)"
+                QT_TRANSLATE_NOOP(
+                    "InputError",
+                    "this ship's compass cannot settle on every heading (its heading does not "
+                    "increase steadily with the ship's)",
+                )
             )
         return grid, lifted
 

@@ -26,12 +26,14 @@ import numpy as np
 from compass_gui.core.accuracy import InstrumentErrors, update_errors
 from compass_gui.core.coefficients import DEG_PER_RAD, ExactCoefficients, ShieldingConstants
 from compass_gui.core.errors import InputError, UnstableCompassError
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP
 from compass_gui.core.model import DeviationModel
 
 __all__ = ["DEFAULT_UPDATE_TOLERANCE_DEG", "UpdateResult", "single_heading_update"]
 
 DEFAULT_UPDATE_TOLERANCE_DEG = 1.0
 _TABLE_GRID = np.arange(0.0, 360.0, 1.0)
+_LAMBDA = QT_TRANSLATE_NOOP("InputField", "lambda")
 
 
 @dataclass(frozen=True)
@@ -83,9 +85,15 @@ class UpdateResult:
 
 def _positive(value: float, name: str) -> float:
     if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
-        raise InputError(name, f"expected a finite number, got {value!r}")
+        raise InputError(
+            name,
+            QT_TRANSLATE_NOOP("InputError", "expected a finite number, got {value!r}"),
+            value=value,
+        )
     if value <= 0.0:
-        raise InputError(name, f"must be positive, got {value:g}")
+        raise InputError(
+            name, QT_TRANSLATE_NOOP("InputError", "must be positive, got {value:g}"), value=value
+        )
     return float(value)
 
 
@@ -101,11 +109,17 @@ def single_heading_update(
     tolerance_deg: float = DEFAULT_UPDATE_TOLERANCE_DEG,
 ) -> UpdateResult:
     """B, C, ΔB, ΔC from one heading, exact by eq. (8), with eqs. (12) and (16)–(18)."""
-    lam = _positive(lam, "lambda")
+    lam = _positive(lam, _LAMBDA)
     if lam >= 2.0:
-        raise InputError("lambda", f"λ = {lam:g} is not a shielding coefficient (it lies below 2)")
-    force = _positive(force, "force")
-    shore_force = _positive(shore_force, "shore_force")
+        raise InputError(
+            _LAMBDA,
+            QT_TRANSLATE_NOOP(
+                "InputError", "λ = {value:g} is not a shielding coefficient (it lies below 2)"
+            ),
+            value=lam,
+        )
+    force = _positive(force, QT_TRANSLATE_NOOP("InputField", "force"))
+    shore_force = _positive(shore_force, QT_TRANSLATE_NOOP("InputField", "shore_force"))
     errors = errors if errors is not None else InstrumentErrors()
     kk = math.radians(compass_deg)
     delta = math.radians(deviation_deg)
@@ -127,9 +141,13 @@ def single_heading_update(
         now = DeviationModel(measured)
     except UnstableCompassError:
         raise UnstableCompassError(
-            f"these readings give B = {B * DEG_PER_RAD:+.1f}°, C = {C * DEG_PER_RAD:+.1f}°, "
-            "more than any settled compass could have; check the deviation's sign, the "
-            "deflector readings and λ"
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "these readings give B = {B:+.1f}°, C = {C:+.1f}°, more than any settled compass "
+                "could have; check the deviation's sign, the deflector readings and λ",
+            ),
+            B=B * DEG_PER_RAD,
+            C=C * DEG_PER_RAD,
         ) from None
     before, _ = DeviationModel(card).deviation_by_compass(_TABLE_GRID)
     after, _ = now.deviation_by_compass(_TABLE_GRID)

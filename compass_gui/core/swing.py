@@ -32,6 +32,7 @@ from compass_gui.core.coefficients import (
     classical_eight,
 )
 from compass_gui.core.errors import GeometryError, InputError, UnstableCompassError
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP, format_text, translate
 from compass_gui.core.model import DeviationModel
 from compass_gui.core.stats import chi2_survival
 
@@ -71,14 +72,32 @@ class Observation:
     force: float | None = None
 
     def __post_init__(self) -> None:
-        for name in ("compass_deg", "deviation_deg", "force"):
+        for name in (
+            QT_TRANSLATE_NOOP("InputField", "compass_deg"),
+            QT_TRANSLATE_NOOP("InputField", "deviation_deg"),
+            QT_TRANSLATE_NOOP("InputField", "force"),
+        ):
             value = getattr(self, name)
             if value is not None and not math.isfinite(value):
-                raise InputError(name, f"must be a finite number, got {value!r}")
+                raise InputError(
+                    name,
+                    QT_TRANSLATE_NOOP("InputError", "must be a finite number, got {value!r}"),
+                    value=value,
+                )
         if not 0.0 <= self.compass_deg < 360.0:
-            raise InputError("compass", f"{self.compass_deg:g}° is outside 0–360")
+            raise InputError(
+                QT_TRANSLATE_NOOP("InputField", "compass"),
+                QT_TRANSLATE_NOOP("InputError", "{value:g}° is outside 0–360"),
+                value=self.compass_deg,
+            )
         if self.force is not None and self.force <= 0.0:
-            raise InputError("force", f"a deflector reading must be positive, got {self.force:g}")
+            raise InputError(
+                QT_TRANSLATE_NOOP("InputField", "force"),
+                QT_TRANSLATE_NOOP(
+                    "InputError", "a deflector reading must be positive, got {value:g}"
+                ),
+                value=self.force,
+            )
 
 
 @dataclass(frozen=True)
@@ -148,8 +167,11 @@ def _linear_start(compass_rad: np.ndarray, delta_rad: np.ndarray) -> np.ndarray:
     solution, _, rank, _ = np.linalg.lstsq(design, np.sin(delta_rad), rcond=None)
     if rank < 5:
         raise GeometryError(
-            "these headings cannot separate the five coefficients; observe on more "
-            "different headings, spread round the compass"
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "these headings cannot separate the five coefficients; observe on more different "
+                "headings, spread round the compass",
+            )
         )
     return solution
 
@@ -168,13 +190,20 @@ def fit_swing(
     fitted when ``shore_force`` is given and some observations carry forces.
     """
     if deviation_sigma_deg <= 0.0 or force_sigma_rel <= 0.0:
-        raise InputError("sigma", "a-priori errors must be positive")
+        raise InputError(
+            QT_TRANSLATE_NOOP("InputField", "sigma"),
+            QT_TRANSLATE_NOOP("InputError", "a-priori errors must be positive"),
+        )
     used = [o for o in observations if o.deviation_deg is not None]
     distinct = {round(o.compass_deg, 6) for o in used}
     if len(distinct) < 5:
         raise GeometryError(
-            f"fewer headings than unknowns: the five coefficients need deviations on at least "
-            f"five different compass headings, got {len(distinct)}"
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "fewer headings than unknowns: the five coefficients need deviations on at least "
+                "five different compass headings, got {count}",
+            ),
+            count=len(distinct),
         )
     compass = np.array([o.compass_deg for o in used])
     observed = np.array([o.deviation_deg for o in used], dtype=float)
@@ -184,7 +213,11 @@ def fit_swing(
 
     with_force = shore_force is not None and any(o.force is not None for o in used)
     if shore_force is not None and shore_force <= 0.0:
-        raise InputError("shore_force", f"must be a positive reading, got {shore_force:g}")
+        raise InputError(
+            QT_TRANSLATE_NOOP("InputField", "shore_force"),
+            QT_TRANSLATE_NOOP("InputError", "must be a positive reading, got {value:g}"),
+            value=shore_force,
+        )
     ratio = np.array(
         [
             o.force / shore_force
@@ -224,11 +257,14 @@ def fit_swing(
                 model = DeviationModel(ExactCoefficients.from_array(params[:5]))
                 break
         else:
-            raise UnstableCompassError("the fit did not converge")
+            raise UnstableCompassError(QT_TRANSLATE_NOOP("InputError", "the fit did not converge"))
     except UnstableCompassError:
         raise UnstableCompassError(
-            "these observations fit no compass that could settle on every heading; "
-            "check the signs (easterly positive) and the headings"
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "these observations fit no compass that could settle on every heading; check the "
+                "signs (easterly positive) and the headings",
+            )
         ) from None
 
     unknowns = params.size
@@ -314,30 +350,53 @@ def check_lambda(lam: float) -> list[str]:
     """
     if not math.isfinite(lam) or not LAMBDA_LIMITS[0] < lam < LAMBDA_LIMITS[1]:
         raise InputError(
-            "lambda",
-            f"these readings give λ = {lam:.4g}, which no compass has (λ lies between 0 and 2, "
-            "usually 0.6–1.1): check the shore reading and the deflector readings aboard",
+            QT_TRANSLATE_NOOP("InputField", "lambda"),
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "these readings give λ = {value:.4g}, which no compass has (λ lies between 0 and "
+                "2, usually 0.6–1.1): check the shore reading and the deflector readings aboard",
+            ),
+            value=lam,
         )
     low, high = LAMBDA_USUAL
     if not low <= lam <= high:
         return [
-            f"λ = {lam:.4f} is outside the usual {low:g}–{high:g}: check the shore reading "
-            "(away from iron, the same deflector) and the readings aboard"
+            format_text(
+                translate(
+                    "Swing",
+                    "λ = {value:.4f} is outside the usual {low:g}–{high:g}: check the shore reading "
+                    "(away from iron, the same deflector) and the readings aboard",
+                ),
+                value=lam,
+                low=low,
+                high=high,
+            )
         ]
     return []
 
 
 def _misfit_warning(chi2: float, dof: int, sigma_deg: float, with_force: bool) -> str:
     """The readings scatter far more than their errors allow: say so, and what usually causes it."""
-    sigma = sigma_deg * math.sqrt(chi2 / dof)
-    forces = " and deflector readings" if with_force else ""
-    return (
-        f"the readings do not fit a deviation curve: they scatter {sigma:.2f}° where ±{sigma_deg:g}° "
-        f"is expected (χ² = {chi2:.1f} on {dof} degrees of freedom, beyond the 99 % limit). "
-        f"Check the deviations{forces} for a sign entered the wrong way (E/W), a mistyped compass "
-        "heading, a reading taken before the ship steadied, or magnetism that changed during the "
-        "swing (heel, a crane, cargo moved)"
-    )
+    values = {"sigma": sigma_deg * math.sqrt(chi2 / dof), "expected": sigma_deg, "chi2": chi2}
+    if with_force:
+        text = translate(
+            "Swing",
+            "the readings do not fit a deviation curve: they scatter {sigma:.2f}° where "
+            "±{expected:g}° is expected (χ² = {chi2:.1f} on {dof} degrees of freedom, beyond the "
+            "99 % limit). Check the deviations and deflector readings for a sign entered the "
+            "wrong way (E/W), a mistyped compass heading, a reading taken before the ship "
+            "steadied, or magnetism that changed during the swing (heel, a crane, cargo moved)",
+        )
+    else:
+        text = translate(
+            "Swing",
+            "the readings do not fit a deviation curve: they scatter {sigma:.2f}° where "
+            "±{expected:g}° is expected (χ² = {chi2:.1f} on {dof} degrees of freedom, beyond the "
+            "99 % limit). Check the deviations for a sign entered the wrong way (E/W), a mistyped "
+            "compass heading, a reading taken before the ship steadied, or magnetism that "
+            "changed during the swing (heel, a crane, cargo moved)",
+        )
+    return format_text(text, dof=dof, **values)
 
 
 def _classical(compass: np.ndarray, observed: np.ndarray) -> ApproximateCoefficients | None:
@@ -369,8 +428,15 @@ def _warnings(
     warnings: list[str] = []
     for start, end in heading_gaps(compass):
         warnings.append(
-            f"no observations between {format_heading(start, 0)} and {format_heading(end, 0)}: "
-            "the curve there is not checked by any reading"
+            format_text(
+                translate(
+                    "Swing",
+                    "no observations between {start} and {end}: the curve there is not checked by "
+                    "any reading",
+                ),
+                start=format_heading(start, 0),
+                end=format_heading(end, 0),
+            )
         )
     n = compass.size
     spread = n * np.diag(np.linalg.inv(deviation_jacobian.T @ deviation_jacobian))
@@ -378,32 +444,70 @@ def _warnings(
     worst = int(np.argmax(factor))
     if factor[worst] > _GEOMETRY_LIMIT:
         warnings.append(
-            f"poor geometry: coefficient {COEFFICIENT_NAMES[worst]} is determined "
-            f"{factor[worst]:.1f} times worse than from {n} evenly spread headings"
+            format_text(
+                translate(
+                    "Swing",
+                    "poor geometry: coefficient {name} is determined {factor:.1f} times worse than "
+                    "from {count} evenly spread headings",
+                ),
+                name=COEFFICIENT_NAMES[worst],
+                factor=float(factor[worst]),
+                count=int(n),
+            )
         )
     if dof == 0:
         warnings.append(
-            "no redundancy: the readings determine the coefficients exactly and cannot be "
-            "checked against each other; observe on more headings"
+            translate(
+                "Swing",
+                "no redundancy: the readings determine the coefficients exactly and cannot be "
+                "checked against each other; observe on more headings",
+            )
         )
     elif dof < 2:
         warnings.append(
-            f"little redundancy: suspect readings are judged against the assumed "
-            f"±{deviation_sigma_deg:g}° only"
+            format_text(
+                translate(
+                    "Swing",
+                    "little redundancy: suspect readings are judged against the assumed "
+                    "±{sigma:g}° only",
+                ),
+                sigma=deviation_sigma_deg,
+            )
         )
     for r in residuals:
         if r.suspect:
             warnings.append(
-                f"suspect reading on {format_heading(r.compass_deg)}: observed "
-                f"{r.observed_deg:+.1f}°, the curve through the others gives {r.fitted_deg:+.1f}° "
-                f"({abs(r.standardised):.1f}σ); check it or observe again"
+                format_text(
+                    translate(
+                        "Swing",
+                        "suspect reading on {heading}: observed {observed:+.1f}°, the curve "
+                        "through the others gives {fitted:+.1f}° ({score:.1f}σ); check it or "
+                        "observe again",
+                    ),
+                    heading=format_heading(r.compass_deg),
+                    observed=r.observed_deg,
+                    fitted=r.fitted_deg,
+                    score=abs(r.standardised),
+                )
             )
     largest, where = model.max_deviation()
     if abs(largest) > tolerance_deg:
         warnings.append(
-            f"residual deviation reaches {largest:+.1f}° near compass heading "
-            f"{format_heading(where, 0)}, beyond the {tolerance_deg:g}° tolerance"
+            format_text(
+                translate(
+                    "Swing",
+                    "residual deviation reaches {largest:+.1f}° near compass heading {heading}, "
+                    "beyond the {tolerance:g}° tolerance",
+                ),
+                largest=largest,
+                heading=format_heading(where, 0),
+                tolerance=tolerance_deg,
+            )
         )
     if with_force and force_count < 4:
-        warnings.append(f"λ rests on deflector readings on only {force_count} heading(s)")
+        warnings.append(
+            translate(
+                "Swing", "λ rests on deflector readings on only %n heading(s)", None, force_count
+            )
+        )
     return warnings

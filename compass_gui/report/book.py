@@ -29,10 +29,20 @@ from matplotlib.figure import Figure
 from compass_gui import __version__
 from compass_gui.core.angles import format_deviation, format_heading
 from compass_gui.core.coefficients import COEFFICIENT_NAMES
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP, format_text, translate
+from compass_gui.core.i18n import number as format_number
 from compass_gui.core.model import DeviationModel
 from compass_gui.core.position import format_position
 from compass_gui.core.records import Card, Compass, CompassCheck, Vessel
-from compass_gui.report.page import MM_PER_INCH, PAPER_MM, Page, print_style
+from compass_gui.report.card import vessel_text
+from compass_gui.report.page import (
+    MM_PER_INCH,
+    PAPER_MM,
+    Page,
+    fit_size,
+    print_style,
+    text_width_mm,
+)
 
 if TYPE_CHECKING:
     from compass_gui.core.book import BookVerdict
@@ -40,8 +50,9 @@ if TYPE_CHECKING:
 __all__ = ["BOOK_PT", "EXCLUDED", "AUTOMATIC", "BookRow", "book_rows", "render_book"]
 
 BOOK_PT = 8.0  # the smallest text on the pages: the table, the legend, the page numbers
-EXCLUDED = "EXCLUDED"
-AUTOMATIC = "AUTO"
+# the marks, in English; printed with translate("BookReport", mark)
+EXCLUDED = QT_TRANSLATE_NOOP("BookReport", "EXCLUDED")
+AUTOMATIC = QT_TRANSLATE_NOOP("BookReport", "AUTO")
 _MARGIN = 12.0
 _LINE_MM = 3.6  # 8 pt on 3.6 mm: 1.27 line spacing
 _ROW_PAD_MM = 1.4
@@ -51,40 +62,44 @@ _CHAR_MM = 0.56 * 0.3528
 _DIGIT_MM = 0.64 * 0.3528
 
 _SOURCE_LABEL = {
-    "transit": "leading line",
-    "object": "distant object",
-    "gyro": "gyrocompass",
-    "gnss": "GNSS heading",
-    "direct": "deviation typed",
-    "celestial": "celestial",
+    "transit": QT_TRANSLATE_NOOP("BookReport", "leading line"),
+    "object": QT_TRANSLATE_NOOP("BookReport", "distant object"),
+    "gyro": QT_TRANSLATE_NOOP("BookReport", "gyrocompass"),
+    "gnss": QT_TRANSLATE_NOOP("BookReport", "GNSS heading"),
+    "direct": QT_TRANSLATE_NOOP("BookReport", "deviation typed"),
+    "celestial": QT_TRANSLATE_NOOP("BookReport", "celestial"),
 }
 
 
 @dataclass(frozen=True)
 class _Column:
-    title: tuple[str, ...]  # the header, one or two lines
+    title: str  # the header, marked for translation: one line, or two parted by a newline
     width: float  # mm
     align: str = "left"
+
+    def lines(self) -> list[str]:
+        """The header's lines in the installed language."""
+        return translate("BookReport", self.title).split("\n")
 
 
 # No., date/UTC, position, course, observed, true, magnetic, compass, variation, error,
 # deviation, card, difference, observer, remarks: 273 mm, the width of a landscape A4
 _COLUMNS = (
-    _Column(("No.",), 10.0),
-    _Column(("Date", "UTC"), 19.0),
-    _Column(("Position",), 20.0),
-    _Column(("Course", "compass"), 15.0, "right"),
-    _Column(("Observed", "(bearing of)"), 27.0),
-    _Column(("True",), 15.0, "right"),
-    _Column(("Magnetic",), 17.5, "right"),
-    _Column(("Compass",), 16.5, "right"),
-    _Column(("Varia-", "tion"), 13.5, "right"),
-    _Column(("Compass", "error"), 17.0, "right"),
-    _Column(("Devia-", "tion"), 13.5, "right"),
-    _Column(("Card", "dev."), 13.5, "right"),
-    _Column(("Differ-", "ence"), 14.0, "right"),
-    _Column(("Observer",), 22.0),
-    _Column(("Remarks",), 0.0),  # what the others leave
+    _Column(QT_TRANSLATE_NOOP("BookReport", "No."), 10.0),
+    _Column(QT_TRANSLATE_NOOP("BookReport", "Date\nUTC"), 19.0),
+    _Column(QT_TRANSLATE_NOOP("BookReport", "Position"), 20.0),
+    _Column(QT_TRANSLATE_NOOP("BookReport", "Course\ncompass"), 15.0, "right"),
+    _Column(QT_TRANSLATE_NOOP("BookReport", "Observed\n(bearing of)"), 27.0),
+    _Column(QT_TRANSLATE_NOOP("BookReport", "True"), 15.0, "right"),
+    _Column(QT_TRANSLATE_NOOP("BookReport", "Magnetic"), 17.5, "right"),
+    _Column(QT_TRANSLATE_NOOP("BookReport", "Compass"), 16.5, "right"),
+    _Column(QT_TRANSLATE_NOOP("BookReport", "Varia-\ntion"), 13.5, "right"),
+    _Column(QT_TRANSLATE_NOOP("BookReport", "Compass\nerror"), 17.0, "right"),
+    _Column(QT_TRANSLATE_NOOP("BookReport", "Devia-\ntion"), 13.5, "right"),
+    _Column(QT_TRANSLATE_NOOP("BookReport", "Card\ndev."), 13.5, "right"),
+    _Column(QT_TRANSLATE_NOOP("BookReport", "Differ-\nence"), 14.0, "right"),
+    _Column(QT_TRANSLATE_NOOP("BookReport", "Observer"), 22.0),
+    _Column(QT_TRANSLATE_NOOP("BookReport", "Remarks"), 0.0),  # what the others leave
 )
 
 
@@ -145,23 +160,43 @@ def _observed(
         true = values.get("azimuth", values.get("true_bearing"))
         compass = values.get("compass_bearing")
         if source == "celestial":
-            lines = [_body(check.inputs) or "celestial body"]
+            lines = [_body(check.inputs) or translate("BookReport", "celestial body")]
             if "altitude" in values:
-                lines.append(f"alt. {values['altitude']:.1f}°")
+                lines.append(
+                    format_text(
+                        translate("BookReport", "alt. {altitude:.1f}°"), altitude=values["altitude"]
+                    )
+                )
         else:
-            lines = [_SOURCE_LABEL[source]]
+            lines = [translate("BookReport", _SOURCE_LABEL[source])]
         return lines, true, compass
     if source == "gyro":
         gyro, error = values.get("gyro_heading"), values.get("gyro_error")
         if gyro is not None:
-            lines = [f"gyro {format_heading(gyro, 1)}"]
+            lines = [
+                format_text(
+                    translate("BookReport", "gyro {heading}"), heading=format_heading(gyro, 1)
+                )
+            ]
             if error is not None:
-                lines.append(f"error {format_deviation(error, 1)}")
+                lines.append(
+                    format_text(
+                        translate("BookReport", "error {error}"), error=format_deviation(error, 1)
+                    )
+                )
             return lines, gyro + (error or 0.0), check.compass_deg
-        return ["gyro heading"], values.get("true_heading"), check.compass_deg
+        return (
+            [translate("BookReport", "gyro heading")],
+            values.get("true_heading"),
+            check.compass_deg,
+        )
     if source == "gnss":
-        return ["GNSS heading"], values.get("true_heading"), check.compass_deg
-    return [_SOURCE_LABEL["direct"]], None, None
+        return (
+            [translate("BookReport", "GNSS heading")],
+            values.get("true_heading"),
+            check.compass_deg,
+        )
+    return [translate("BookReport", _SOURCE_LABEL["direct"])], None, None
 
 
 def _split_position(check: CompassCheck) -> tuple[str, ...]:
@@ -180,6 +215,15 @@ def _when(check: CompassCheck) -> tuple[str, str]:
 def _wrap(text: str, width_mm: float) -> list[str]:
     chars = max(6, int((width_mm - 1.6) / (_CHAR_MM * BOOK_PT)))
     return textwrap.wrap(text, chars, break_long_words=True) or [""]
+
+
+def _fitted(lines: Sequence[str], width_mm: float) -> list[str]:
+    """Each line as it is if it fits the column as measured, else wrapped (a longer translation)."""
+    fitted: list[str] = []
+    for line in lines:
+        fits = text_width_mm(line, BOOK_PT) <= width_mm - 1.0
+        fitted += [line] if fits else _wrap(line, width_mm)
+    return fitted
 
 
 def book_rows(
@@ -207,12 +251,20 @@ def book_rows(
             float(model.deviation_by_compass(check.compass_deg)[0]) if model is not None else None
         )
         remarks = []
+        excluded, automatic = translate("BookReport", EXCLUDED), translate("BookReport", AUTOMATIC)
         if check.excluded:
-            remarks.append(EXCLUDED)
+            remarks.append(excluded)
         if check.forces:
-            force = f"deflector {check.force:.1f}"
             if check.shore_force is not None:
-                force += f" (ashore {check.shore_force:.1f})"
+                force = format_text(
+                    translate("BookReport", "deflector {force:.1f} (ashore {shore:.1f})"),
+                    force=check.force,
+                    shore=check.shore_force,
+                )
+            else:
+                force = format_text(
+                    translate("BookReport", "deflector {force:.1f}"), force=check.force
+                )
             remarks.append(force)
         if check.note:
             remarks.append(check.note)
@@ -220,16 +272,16 @@ def book_rows(
         if check.excluded:
             # the mark on a line of its own, where the eye finds it
             rest = "; ".join(remarks[1:])
-            remark_lines = [EXCLUDED, *(_wrap(rest, remarks_mm) if rest else [])]
+            remark_lines = [excluded, *(_wrap(rest, remarks_mm) if rest else [])]
         cells = (
             (
                 str(check.id) if check.id is not None else "",
-                *((AUTOMATIC,) if check.automatic else ()),
+                *((automatic,) if check.automatic else ()),
             ),
             _when(check),
             _split_position(check),
             (format_heading(check.compass_deg, 1),),
-            tuple(observed),
+            tuple(_fitted(observed, _COLUMNS[4].width)),
             (format_heading(true, 1) if true is not None else "",),
             (format_heading(magnetic, 1) if magnetic is not None else "",),
             (format_heading(compass, 1) if compass is not None else "",),
@@ -253,15 +305,39 @@ def _landscape(paper: str) -> Page:
     return page
 
 
+_CARD_KIND = {
+    "full": QT_TRANSLATE_NOOP("BookReport", "full"),
+    "update": QT_TRANSLATE_NOOP("BookReport", "update"),
+    "lambda": QT_TRANSLATE_NOOP("BookReport", "lambda"),
+    "imported": QT_TRANSLATE_NOOP("BookReport", "imported"),
+}
+
+
 def _card_line(card: Card | None, card_number: int | None) -> str:
     if card is None:
-        return "Card in force: none — the checks are printed without the card's deviation."
-    number = f"card {card_number} " if card_number else "card "
+        return translate(
+            "BookReport",
+            "Card in force: none — the checks are printed without the card's deviation.",
+        )
     exact = card.coefficients.degrees()
     coefficients = "  ".join(f"{n} {format_deviation(exact[n], 2)}" for n in COEFFICIENT_NAMES)
-    lam = f", λ {card.lam:.3f}" if card.lam is not None else ""
-    valid = f", valid until {card.valid_until.isoformat()}" if card.valid_until else ""
-    return f"Card in force: {number}of {card.issued.isoformat()} ({card.kind}){valid}:  {coefficients}{lam}"
+    lam = f", λ {format_number(card.lam, '.3f')}" if card.lam is not None else ""
+    kind = _CARD_KIND.get(card.kind)
+    values = {
+        "number": card_number,
+        "date": card.issued.isoformat(),
+        "kind": translate("BookReport", kind) if kind else card.kind,
+    }
+    if card_number:
+        text = translate("BookReport", "Card in force: card {number} of {date} ({kind})")
+    else:
+        text = translate("BookReport", "Card in force: card of {date} ({kind})")
+    line = format_text(text, **values)
+    if card.valid_until:
+        line += format_text(
+            translate("BookReport", ", valid until {date}"), date=card.valid_until.isoformat()
+        )
+    return f"{line}:  {coefficients}{lam}"
 
 
 def _verdict_lines(verdict: BookVerdict) -> list[tuple[str, str]]:
@@ -271,12 +347,25 @@ def _verdict_lines(verdict: BookVerdict) -> list[tuple[str, str]]:
     if e is not None:
         lines.append(
             (
-                f"From {e.used} check{'s' if e.used != 1 else ''}: "
-                f"B {format_deviation(e.B_deg, 2)} ± {e.std_B_deg:.2f}°, "
-                f"C {format_deviation(e.C_deg, 2)} ± {e.std_C_deg:.2f}° "
-                f"(correlation {e.corr_BC:+.2f}); since the card ΔB "
-                f"{format_deviation(e.delta_B_deg, 2)}, ΔC {format_deviation(e.delta_C_deg, 2)}; "
-                f"its table off by up to {e.table_change_deg:.1f}° (tolerance {e.tolerance_deg:g}°).",
+                format_text(
+                    translate(
+                        "BookReport",
+                        "From %n check(s): B {B} ± {std_B:.2f}°, C {C} ± {std_C:.2f}° "
+                        "(correlation {corr:+.2f}); since the card ΔB {dB}, ΔC {dC}; "
+                        "its table off by up to {change:.1f}° (tolerance {tolerance:g}°).",
+                        None,
+                        e.used,
+                    ),
+                    B=format_deviation(e.B_deg, 2),
+                    std_B=e.std_B_deg,
+                    C=format_deviation(e.C_deg, 2),
+                    std_C=e.std_C_deg,
+                    corr=e.corr_BC,
+                    dB=format_deviation(e.delta_B_deg, 2),
+                    dC=format_deviation(e.delta_C_deg, 2),
+                    change=e.table_change_deg,
+                    tolerance=e.tolerance_deg,
+                ),
                 "normal",
             )
         )
@@ -312,7 +401,13 @@ class _Sheets:
             fixed = sum(c.width for c in _COLUMNS)
             self.widths = [c.width or (right - _MARGIN - fixed) for c in _COLUMNS]
         if len(self.pages) == 1:
-            page.text(_MARGIN, _MARGIN + 3.0, "COMPASS ERROR BOOK", size=14, weight="bold")
+            page.text(
+                _MARGIN,
+                _MARGIN + 3.0,
+                translate("BookReport", "COMPASS ERROR BOOK"),
+                size=14,
+                weight="bold",
+            )
             page.line(_MARGIN, _MARGIN + 5.0, right, _MARGIN + 5.0, 1.2)
             y = _MARGIN + 10.0
             for text, weight, size in self.header:
@@ -330,12 +425,14 @@ class _Sheets:
         page, x = self.page, _MARGIN
         top = self.y + 3.2
         for column, width in zip(_COLUMNS, self.widths, strict=True):
-            for index, line in enumerate(column.title):
+            lines = column.lines()
+            size = fit_size(lines, width - 1.0, BOOK_PT, "bold")  # a longer head shrinks to fit
+            for index, line in enumerate(lines):
                 page.text(
                     _anchor(x, width, column.align),
                     top + index * _LINE_MM,
                     line,
-                    size=BOOK_PT,
+                    size=size,
                     weight="bold",
                     ha=column.align,
                 )
@@ -349,13 +446,14 @@ class _Sheets:
             self.new_page()
         page = self.page
         colour = "0.4" if row.excluded else "black"
+        marks = (translate("BookReport", EXCLUDED), translate("BookReport", AUTOMATIC))
         x = _MARGIN
         first = self.y + _LINE_MM
         for index, (column, width, cell) in enumerate(
             zip(_COLUMNS, self.widths, row.cells, strict=True)
         ):
             for number, line in enumerate(cell):
-                mark = line in (EXCLUDED, AUTOMATIC) and index in (0, len(_COLUMNS) - 1)
+                mark = line in marks and index in (0, len(_COLUMNS) - 1)
                 page.text(
                     _anchor(x, width, column.align),
                     first + number * _LINE_MM,
@@ -386,7 +484,9 @@ class _Sheets:
             page.text(
                 page.width - _MARGIN,
                 foot,
-                f"page {number} of {total}",
+                format_text(
+                    translate("BookReport", "page {number} of {total}"), number=number, total=total
+                ),
                 size=BOOK_PT,
                 ha="right",
                 color="0.3",
@@ -426,52 +526,97 @@ def render_book(
     if paper not in PAPER_MM:
         raise ValueError(f"paper must be one of {', '.join(PAPER_MM)}, not {paper!r}")
     with print_style():
-        vessel_line = vessel.name + (f"   IMO {vessel.imo}" if vessel.imo else "")
-        if vessel.call_sign:
-            vessel_line += f"   Call sign {vessel.call_sign}"
+        vessel_line = vessel_text(vessel.name, vessel.imo, vessel.call_sign)
         maker = " ".join(part for part in (compass.maker, compass.model) if part)
-        compass_line = compass.label + (f" ({maker})" if maker else "")
+        label = compass.label
+        compass_line = label + (f" ({maker})" if maker else "")
         times = sorted(c.observed for c in checks)
         span = (
-            f"{len(checks)} check{'s' if len(checks) != 1 else ''} of "
-            f"{times[0].date().isoformat()} to {times[-1].date().isoformat()}"
-            f" ({sum(c.excluded for c in checks)} excluded, {sum(c.automatic for c in checks)} automatic)"
+            format_text(
+                translate("BookReport", "%n check(s) of {first} to {last}", None, len(checks))
+                + " "
+                + translate(
+                    "BookReport",
+                    "({excluded} excluded, {automatic} automatic)",
+                ),
+                first=times[0].date().isoformat(),
+                last=times[-1].date().isoformat(),
+                excluded=sum(c.excluded for c in checks),
+                automatic=sum(c.automatic for c in checks),
+            )
             if times
-            else "No checks recorded."
+            else translate("BookReport", "No checks recorded.")
         )
         header: list[tuple[str, str, float]] = [
-            (f"Vessel: {vessel_line}", "bold", 10.0),
-            (f"Compass: {compass_line}.   {span}", "normal", 9.0),
+            (
+                format_text(translate("BookReport", "Vessel: {vessel}"), vessel=vessel_line),
+                "bold",
+                10.0,
+            ),
+            (
+                format_text(
+                    translate("BookReport", "Compass: {compass}.   {span}"),
+                    compass=compass_line,
+                    span=span,
+                ),
+                "normal",
+                9.0,
+            ),
             (_card_line(card, card_number), "normal", 9.0),
         ]
         if unreadable:
             header.append(
                 (
-                    f"{unreadable} check{'s' if unreadable != 1 else ''} in the compass log cannot be "
-                    "read and are not printed here (kept in the log untouched).",
+                    translate(
+                        "BookReport",
+                        "%n check(s) in the compass log cannot be read and are not printed here "
+                        "(kept in the log untouched).",
+                        None,
+                        unreadable,
+                    ),
                     "bold",
                     9.0,
                 )
             )
         if verdict is not None:
             header += [
-                (f"Verdict: {text}" if i == 0 else text, weight, 9.0)
+                (
+                    format_text(translate("BookReport", "Verdict: {verdict}"), verdict=text)
+                    if i == 0
+                    else text,
+                    weight,
+                    9.0,
+                )
                 for i, (text, weight) in enumerate(_verdict_lines(verdict))
             ]
-        title = f"Compass error book — {vessel.name} — {compass.label}"
+        title = format_text(
+            translate("BookReport", "Compass error book — {vessel} — {compass}"),
+            vessel=vessel.name,
+            compass=label,
+        )
         sheets = _Sheets(paper, title, header)
         sheets.new_page()
         for row in book_rows(checks, card, sheets.widths[-1]):
             sheets.row(row)
         if not checks:
             sheets.page.text(
-                _MARGIN, sheets.y + 6.0, "No checks of the compass error recorded yet.", size=9
+                _MARGIN,
+                sheets.y + 6.0,
+                translate("BookReport", "No checks of the compass error recorded yet."),
+                size=9,
             )
-        legend = (
-            "Compass error = true − compass; deviation = magnetic − compass (E +, W −); variation E +. "
-            "True, magnetic and compass: the bearing observed (body, leading line, object) or the heading "
-            "(gyro, GNSS). Card dev.: the card in force at the compass course; difference = deviation − card. "
-            f"{AUTOMATIC}: recorded from the heading feed. {EXCLUDED} (struck through): kept in the book, "
-            f"left out of the estimate. compass_gui {__version__}."
+        legend = format_text(
+            translate(
+                "BookReport",
+                "Compass error = true − compass; deviation = magnetic − compass (E +, W −); "
+                "variation E +. True, magnetic and compass: the bearing observed (body, leading "
+                "line, object) or the heading (gyro, GNSS). Card dev.: the card in force at the "
+                "compass course; difference = deviation − card. {auto}: recorded from the heading "
+                "feed. {excluded} (struck through): kept in the book, left out of the estimate. "
+                "compass_gui {version}.",
+            ),
+            auto=translate("BookReport", AUTOMATIC),
+            excluded=translate("BookReport", EXCLUDED),
+            version=__version__,
         )
         return sheets.finish(legend)

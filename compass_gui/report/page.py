@@ -21,10 +21,22 @@ from matplotlib.font_manager import FontProperties
 from matplotlib.lines import Line2D
 from matplotlib.patches import Rectangle
 from matplotlib.text import Text
+from matplotlib.ticker import ScalarFormatter
 
 from compass_gui.atomic_files import write_atomically
+from compass_gui.core.i18n import decimal_separator
 
-__all__ = ["PAPER_MM", "Page", "figures_to_svg", "print_style", "write_pdf"]
+__all__ = [
+    "PAPER_MM",
+    "Page",
+    "decimal_ticks",
+    "figures_to_svg",
+    "fit_size",
+    "print_style",
+    "text_width_mm",
+    "wrap_mm",
+    "write_pdf",
+]
 
 MM_PER_INCH = 25.4
 PAPER_MM = {"A4": (210.0, 297.0), "Letter": (215.9, 279.4)}
@@ -49,6 +61,73 @@ def print_style() -> Iterator[None]:
     """Black on white, fonts that travel, whatever the user's matplotlib settings."""
     with matplotlib.rc_context(_STYLE):  # type: ignore[arg-type]  # the stubs list every rc key as a Literal
         yield
+
+
+_WIDTH_FONTS: dict[tuple[float, str], FontProperties] = {}
+
+
+def text_width_mm(text: str, size: float, weight: str = "normal") -> float:
+    """How wide ``text`` prints in the page's font (DejaVu Sans) at ``size`` pt, in mm."""
+    from matplotlib.textpath import text_to_path
+
+    key = (float(size), weight)
+    font = _WIDTH_FONTS.get(key)
+    if font is None:
+        font = _WIDTH_FONTS[key] = FontProperties(family="DejaVu Sans", size=size, weight=weight)
+    width, _, _ = text_to_path.get_text_width_height_descent(text, font, ismath=False)
+    return float(width) * MM_PER_INCH / 72.0
+
+
+def fit_size(
+    texts: Sequence[str],
+    width_mm: float,
+    size: float,
+    weight: str = "normal",
+    smallest: float = 5.5,
+) -> float:
+    """``size``, or the size just small enough for the widest of ``texts`` to fit ``width_mm``.
+
+    A translation longer than the English it replaces shrinks rather than runs
+    into its neighbour; the English, which fits, prints as it always did.
+    """
+    widest = max((text_width_mm(text, size, weight) for text in texts if text), default=0.0)
+    if widest <= width_mm:
+        return size
+    return max(smallest, round(size * width_mm / widest - 0.05, 1))
+
+
+def wrap_mm(text: str, width_mm: float, size: float, weight: str = "normal") -> list[str]:
+    """``text`` in lines no wider than ``width_mm`` at ``size`` pt, as measured (words kept whole)."""
+    if text_width_mm(text, size, weight) <= width_mm:
+        return [text]
+    lines: list[str] = []
+    for word in text.split(" "):
+        if lines and text_width_mm(f"{lines[-1]} {word}", size, weight) <= width_mm:
+            lines[-1] += f" {word}"
+        else:
+            lines.append(word)
+    return lines
+
+
+class _DecimalFormatter(ScalarFormatter):
+    """Axis numbers as matplotlib writes them, with the installed language's decimal separator."""
+
+    def __call__(self, x: float, pos: int | None = None) -> str:
+        return _decimal(super().__call__(x, pos))
+
+    def get_offset(self) -> str:
+        return _decimal(super().get_offset())
+
+
+def _decimal(text: str) -> str:
+    return text.replace(".", ",") if decimal_separator() == "," else text
+
+
+def decimal_ticks(axes: Axes, *, x: bool = False) -> None:
+    """The y axis's numbers (and the x axis's if ``x``) with the language's decimal comma."""
+    axes.yaxis.set_major_formatter(_DecimalFormatter())
+    if x:
+        axes.xaxis.set_major_formatter(_DecimalFormatter())
 
 
 _Item = tuple[float, float, str, FontProperties, tuple[float, float, float, float], str]

@@ -7,26 +7,36 @@ window happened to display.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 
 from matplotlib.figure import Figure
 
 from compass_gui.core.angles import format_deviation, format_heading
 from compass_gui.core.coefficients import COEFFICIENT_NAMES, ShieldingConstants
-from compass_gui.core.errors import CompassError
+from compass_gui.core.errors import CompassError, error_text
+from compass_gui.core.i18n import (
+    QT_TRANSLATE_NOOP,
+    decimal_separator,
+    format_text,
+    number,
+    translate,
+)
 from compass_gui.core.position import format_position, format_utc
-from compass_gui.core.procedures import AIRY_SEQUENCE, CHECKLIST
+from compass_gui.core.procedures import AIRY_SEQUENCE, CHECKLIST, checklist_text
 from compass_gui.core.records import (
     CardConditions,
     IssuedCard,
     LogObservation,
     SurveyRecord,
     main_observations,
+    red_end_text,
     shore_values,
 )
 from compass_gui.core.shielding import LAMBDA_REQUIRED_REL, fit_lambda
 from compass_gui.core.swing import fit_swing
 from compass_gui.report.card import (
+    POSITION_LABEL,
     card_print,
     card_standing,
     condition_lines,
@@ -39,25 +49,55 @@ from compass_gui.report.writer import ReportWriter
 
 __all__ = ["render_report"]
 
+# Every printed text is translated as the report is drawn ("SurveyReport"); these tables are
+# marked for lupdate and translated where they are printed.
 _KIND = {
-    "full": "full compensation",
-    "lambda": "λ from the deflector",
-    "update": "single-heading update of B and C",
+    "full": QT_TRANSLATE_NOOP("SurveyReport", "full compensation"),
+    "lambda": QT_TRANSLATE_NOOP("SurveyReport", "λ from the deflector"),
+    "update": QT_TRANSLATE_NOOP("SurveyReport", "single-heading update of B and C"),
 }
 _PHASE = {
-    "airy": "Airy",
-    "residual": "swing",
-    "shore": "shore",
-    "ship": "aboard",
-    "update": "update",
-    "check": "check",
+    "airy": QT_TRANSLATE_NOOP("SurveyReport", "Airy"),
+    "residual": QT_TRANSLATE_NOOP("SurveyReport", "swing"),
+    "shore": QT_TRANSLATE_NOOP("SurveyReport", "shore"),
+    "ship": QT_TRANSLATE_NOOP("SurveyReport", "aboard"),
+    "update": QT_TRANSLATE_NOOP("SurveyReport", "update"),
+    "check": QT_TRANSLATE_NOOP("SurveyReport", "check"),
 }
+_SOURCE = {  # where the deviation came from, as the log names it
+    "transit": QT_TRANSLATE_NOOP("SurveyReport", "transit"),
+    "object": QT_TRANSLATE_NOOP("SurveyReport", "object"),
+    "gyro": QT_TRANSLATE_NOOP("SurveyReport", "gyro"),
+    "gnss": QT_TRANSLATE_NOOP("SurveyReport", "gnss"),
+    "direct": QT_TRANSLATE_NOOP("SurveyReport", "direct"),
+    "celestial": QT_TRANSLATE_NOOP("SurveyReport", "celestial"),
+}
+_STATUS = {
+    "open": QT_TRANSLATE_NOOP("SurveyReport", "open"),
+    "finished": QT_TRANSLATE_NOOP("SurveyReport", "finished"),
+    "abandoned": QT_TRANSLATE_NOOP("SurveyReport", "abandoned"),
+}
+
+
+def _word(table: dict[str, str], key: str) -> str:
+    """``key``'s word from ``table``, translated; an unknown key as it is."""
+    known = table.get(key)
+    return translate("SurveyReport", known) if known else key
 
 
 # The observations' table: without positions or times as it always was; with them, one more
 # column holding the UTC time over the position (each on a line of its own: the column is
 # wide enough for one, too narrow for both) and the room taken from the reduction and the note.
-_COLUMNS = ["Time", "Phase", "Compass", "Deviation", "From", "Reduction", "Deflector", "Note"]
+_COLUMNS = [
+    QT_TRANSLATE_NOOP("SurveyReport", "Time"),
+    QT_TRANSLATE_NOOP("SurveyReport", "Phase"),
+    QT_TRANSLATE_NOOP("SurveyReport", "Compass"),
+    QT_TRANSLATE_NOOP("SurveyReport", "Deviation"),
+    QT_TRANSLATE_NOOP("SurveyReport", "From"),
+    QT_TRANSLATE_NOOP("SurveyReport", "Reduction"),
+    QT_TRANSLATE_NOOP("SurveyReport", "Deflector"),
+    QT_TRANSLATE_NOOP("SurveyReport", "Note"),
+]
 _WIDTHS = [16, 12, 15, 15, 13, 50, 22, 37]
 _ALIGN = ["left", "left", "right", "right", "left", "left", "left", "left"]
 _WIDTHS_WHERE = [16, 11, 13.5, 14, 11.5, 37, 17, 30, 30]  # 30 mm: 20 characters, not 41
@@ -78,9 +118,13 @@ def _where_heading(log: Sequence[LogObservation]) -> str:
     """The extra column's heading: what it holds ('' when no observation has either)."""
     times = any(o.observed is not None for o in log)
     positions = any(o.position is not None for o in log)
-    return {(True, True): "UTC, position", (True, False): "UTC", (False, True): "Position"}.get(
-        (times, positions), ""
-    )
+    if times and positions:
+        return translate("SurveyReport", "UTC, position")
+    if times:
+        return "UTC"
+    if positions:
+        return translate("SurveyReport", "Position")
+    return ""
 
 
 def _observation_row(o: LogObservation) -> list[str]:
@@ -91,17 +135,25 @@ def _observation_row(o: LogObservation) -> list[str]:
     )
     note = o.note
     if o.withdrawn:
-        note = ("WITHDRAWN " + note).strip()
+        note = (translate("SurveyReport", "WITHDRAWN") + " " + note).strip()
     return [
         o.entered.strftime("%m-%d %H:%M"),
-        _PHASE.get(o.phase, o.phase),
+        _word(_PHASE, o.phase),
         format_heading(o.compass_deg, 1) if o.compass_deg is not None else "",
         format_deviation(o.deviation_deg, 2) if o.deviation_deg is not None else "",
-        o.source if o.deviation_deg is not None else "",
-        formula.replace("δ = ", ""),
-        " ".join(f"{v:g}" for v in o.forces),
+        _word(_SOURCE, o.source) if o.deviation_deg is not None else "",
+        _decimal(formula.replace("δ = ", "")),
+        " ".join(number(v, "g") for v in o.forces),
         note,
     ]
+
+
+_DECIMAL_POINT = re.compile(r"(?<=\d)\.(?=\d)")
+
+
+def _decimal(formula: str) -> str:
+    """A reduction's formula as the log wrote it (``12.0° − 6.2°``), with the language's separator."""
+    return _DECIMAL_POINT.sub(",", formula) if decimal_separator() == "," else formula
 
 
 def render_report(
@@ -116,55 +168,105 @@ def render_report(
     """The report's pages; the resulting card (if any) is the last page."""
     s = survey.survey
     with print_style():
+        label = survey.compass.label
         writer = ReportWriter(
             paper,
-            header=f"{survey.vessel.name} — {survey.compass.label} — survey of {s.started.date().isoformat()}",
+            header=format_text(
+                translate("SurveyReport", "{vessel} — {compass} — survey of {date}"),
+                vessel=survey.vessel.name,
+                compass=label,
+                date=s.started.date().isoformat(),
+            ),
         )
-        writer.heading(f"Compass survey report: {_KIND[s.kind]}", 15)
+        writer.heading(
+            format_text(
+                translate("SurveyReport", "Compass survey report: {kind}"),
+                kind=_word(_KIND, s.kind),
+            ),
+            15,
+        )
         vessel = survey.vessel
+        maker = (
+            f" ({survey.compass.maker} {survey.compass.model})".replace(" )", ")")
+            if survey.compass.maker or survey.compass.model
+            else ""
+        )
         writer.paragraph(
-            f"Vessel {vessel.name}"
-            + (f", IMO {vessel.imo}" if vessel.imo else "")
-            + (f", call sign {vessel.call_sign}" if vessel.call_sign else "")
-            + f". {survey.compass.label}"
+            format_text(translate("SurveyReport", "Vessel {name}"), name=vessel.name)
             + (
-                f" ({survey.compass.maker} {survey.compass.model})".replace(" )", ")")
-                if survey.compass.maker or survey.compass.model
+                format_text(translate("SurveyReport", ", IMO {imo}"), imo=vessel.imo)
+                if vessel.imo
                 else ""
             )
-            + "."
+            + (
+                format_text(
+                    translate("SurveyReport", ", call sign {call_sign}"), call_sign=vessel.call_sign
+                )
+                if vessel.call_sign
+                else ""
+            )
+            + f". {label}{maker}."
         )
-        finished = (
-            f", finished {s.finished.isoformat(sep=' ', timespec='minutes')}" if s.finished else ""
-        )
-        writer.paragraph(
-            f"Started {s.started.isoformat(sep=' ', timespec='minutes')}{finished}; status {s.status}. Place: {s.place or '—'}. Observer: {s.observer or '—'}."
-        )
+        started = s.started.isoformat(sep=" ", timespec="minutes")
+        values = {
+            "started": started,
+            "status": _word(_STATUS, s.status),
+            "place": s.place or "—",
+            "observer": s.observer or "—",
+        }
+        if s.finished:
+            text = translate(
+                "SurveyReport",
+                "Started {started}, finished {finished}; status {status}. Place: {place}. "
+                "Observer: {observer}.",
+            )
+            values["finished"] = s.finished.isoformat(sep=" ", timespec="minutes")
+        else:
+            text = translate(
+                "SurveyReport",
+                "Started {started}; status {status}. Place: {place}. Observer: {observer}.",
+            )
+        writer.paragraph(format_text(text, **values))
 
         standing = card_standing(card) if card is not None else None
         if standing is not None and standing.mark:
-            writer.mark(standing.mark, standing.reason)
+            writer.mark(standing.mark_text, standing.reason)
         _conditions(writer, card, survey.log)
 
         log = list(survey.log)
         if s.kind == "full":
             _preparation(writer, s.state)
             _airy(writer, s.state, log)
-        writer.heading("Observations as entered")
+        writer.heading(translate("SurveyReport", "Observations as entered"))
         where = _where_heading(log)
+        times = any(o.observed is not None for o in log)
         writer.paragraph(
-            "Every observation in the order it was entered, with the source of the deviation and its reduction; withdrawn ones are kept and marked."
+            translate(
+                "SurveyReport",
+                "Every observation in the order it was entered, with the source of the deviation "
+                "and its reduction; withdrawn ones are kept and marked.",
+            )
             + (
-                " Entered: the time it was written into the log; UTC: the time it was observed."
-                if "UTC" in where
+                " "
+                + translate(
+                    "SurveyReport",
+                    "Entered: the time it was written into the log; UTC: the time it was observed.",
+                )
+                if times
                 else ""
             ),
             size=8,
         )
         rows = [_observation_row(o) for o in log]
+        columns = [translate("SurveyReport", text) for text in _COLUMNS]
         if where:
             writer.table(
-                ["Entered" if "UTC" in where else "Time", *_COLUMNS[1:-1], where, "Note"],
+                [
+                    translate("SurveyReport", "Entered") if times else columns[0],
+                    *columns[1:-1],
+                    where,
+                    columns[-1],
+                ],
                 [
                     [*row[:-1], _where_and_when(o), row[-1]]
                     for row, o in zip(rows, log, strict=True)
@@ -174,7 +276,7 @@ def render_report(
                 align=[*_ALIGN[:-1], "left", "left"],
             )
         else:
-            writer.table(_COLUMNS, rows, _WIDTHS, size=_TABLE_SIZE, align=_ALIGN)
+            writer.table(columns, rows, _WIDTHS, size=_TABLE_SIZE, align=_ALIGN)
         if s.kind == "full":
             _swing_fit(writer, log)
         elif s.kind == "lambda":
@@ -182,17 +284,24 @@ def render_report(
         else:
             _update(writer, card)
         if standing is not None:
-            writer.heading("Residual deviation of the card")
+            writer.heading(translate("SurveyReport", "Residual deviation of the card"))
             writer.paragraph(standing.statement + ".", size=10, weight="bold")
         extra = []
         if card is not None:
-            writer.heading("The card issued")
+            writer.heading(translate("SurveyReport", "The card issued"))
+            issued = card.card.issued.isoformat()
             writer.paragraph(
-                f"Card {card_number or ''} of {card.card.issued.isoformat()}: on the next page.".replace(
-                    "Card  ", "Card "
+                format_text(
+                    translate("SurveyReport", "Card {number} of {date}: on the next page."),
+                    number=card_number,
+                    date=issued,
+                )
+                if card_number
+                else format_text(
+                    translate("SurveyReport", "Card of {date}: on the next page."), date=issued
                 )
             )
-        writer.heading("Signatures")
+        writer.heading(translate("SurveyReport", "Signatures"))
         writer.signatures(signature_lines(card.card.observer if card else s.observer))
         if card is not None:
             extra.append(
@@ -213,7 +322,7 @@ def _conditions(
     first observation's position as measured beside it: the two are printed
     together, never one in place of the other.
     """
-    writer.heading("Conditions of the swing")
+    writer.heading(translate("SurveyReport", "Conditions of the swing"))
     conditions = card.card.conditions if card is not None else CardConditions()
     notes = card.card.notes if card is not None else ""
     lines = list(condition_lines(conditions, notes))
@@ -221,11 +330,11 @@ def _conditions(
     if observed:
         lines = [
             (label, f"{value}; {observed}" if conditions.position else observed)
-            if label == "Position of the swing"
+            if label == POSITION_LABEL
             else (label, value)
             for label, value in lines
         ]
-    writer.fields(lines)
+    writer.fields([(translate("CardReport", label), value) for label, value in lines])
 
 
 def _first_position(log: Sequence[LogObservation]) -> str:
@@ -233,34 +342,46 @@ def _first_position(log: Sequence[LogObservation]) -> str:
     first = next((o for o in log if o.position is not None), None)
     if first is None or first.position is None:
         return ""
-    when = f", {format_utc(first.observed)}" if first.observed is not None else ""
-    return f"{format_position(first.position)} (first observation{when})"
+    where = format_position(first.position)
+    if first.observed is None:
+        return format_text(
+            translate("SurveyReport", "{position} (first observation)"), position=where
+        )
+    return format_text(
+        translate("SurveyReport", "{position} (first observation, {time})"),
+        position=where,
+        time=format_utc(first.observed),
+    )
 
 
 def _preparation(writer: ReportWriter, state: dict[str, object]) -> None:
     ticked = state.get("checklist") or {}
     if not isinstance(ticked, dict) or not ticked:
         return
-    writer.heading("Preparation")
-    for key, text in CHECKLIST:
-        writer.paragraph(("☑ " if ticked.get(key) else "☐ ") + text, size=8.5)
+    writer.heading(translate("SurveyReport", "Preparation"))
+    for key, _ in CHECKLIST:
+        writer.paragraph(("☑ " if ticked.get(key) else "☐ ") + checklist_text(key), size=8.5)
 
 
 def _airy(writer: ReportWriter, state: dict[str, object], log: Sequence[LogObservation]) -> None:
     steps = state.get("airy") or []
     if not isinstance(steps, list) or not steps:
         if state.get("airy_skipped"):
-            writer.heading("Airy's sequence")
-            writer.paragraph("Skipped: the correctors were left as they were.")
+            writer.heading(translate("SurveyReport", "Airy's sequence"))
+            writer.paragraph(
+                translate("SurveyReport", "Skipped: the correctors were left as they were.")
+            )
         return
-    writer.heading("Airy's sequence")
+    writer.heading(translate("SurveyReport", "Airy's sequence"))
     rows = []
     for record in steps:
         step = AIRY_SEQUENCE[int(record["step"])]
         heading, coefficient, part = (
             f"{step.magnetic_deg:03.0f}° {step.name}",
             step.coefficient,
-            "all" if step.fraction == 1.0 else "half",
+            translate("SurveyReport", "all")
+            if step.fraction == 1.0
+            else translate("SurveyReport", "half"),
         )
         positions = record.get("positions") or {}
         position = ""
@@ -272,17 +393,18 @@ def _airy(writer: ReportWriter, state: dict[str, object], log: Sequence[LogObser
                         value.get("count"),
                         value.get("size"),
                         value.get("position"),
-                        f"red end {value.get('red_end')}" if value.get("red_end") else "",
+                        red_end_text(str(value.get("red_end"))) if value.get("red_end") else "",
                     )
                     if v
                 )
             else:
                 position = str(value)
-        moved = (
-            "not moved"
-            if record.get("adjusted") is False
-            else ("set" if record.get("confirmed") else "under way")
-        )
+        if record.get("adjusted") is False:
+            moved = translate("SurveyReport", "not moved")
+        elif record.get("confirmed"):
+            moved = translate("SurveyReport", "set")
+        else:
+            moved = translate("SurveyReport", "under way")
         rows.append(
             [
                 heading,
@@ -296,13 +418,13 @@ def _airy(writer: ReportWriter, state: dict[str, object], log: Sequence[LogObser
         )
     writer.table(
         [
-            "Magnetic",
-            "Compass",
-            "Deviation",
-            "Corrects",
-            "Removes",
-            "Corrector",
-            "Position after the step",
+            translate("SurveyReport", "Magnetic"),
+            translate("SurveyReport", "Compass"),
+            translate("SurveyReport", "Deviation"),
+            translate("SurveyReport", "Corrects"),
+            translate("SurveyReport", "Removes"),
+            translate("SurveyReport", "Corrector"),
+            translate("SurveyReport", "Position after the step"),
         ],
         rows,
         [20, 20, 20, 16, 16, 20, 68],
@@ -313,15 +435,20 @@ def _airy(writer: ReportWriter, state: dict[str, object], log: Sequence[LogObser
 def _swing_fit(writer: ReportWriter, log: Sequence[LogObservation]) -> None:
     observations = main_observations(log, "full", need_deviation=True)
     shore = shore_values(log)
-    writer.heading("Fit of the residual swing")
+    writer.heading(translate("SurveyReport", "Fit of the residual swing"))
     if not observations:
-        writer.paragraph("No residual swing was observed.")
+        writer.paragraph(translate("SurveyReport", "No residual swing was observed."))
         return
     try:
         with_force = bool(shore) and any(o.force for o in observations)
         fit = fit_swing(observations, sum(shore) / len(shore) if with_force else None)
     except CompassError as error:
-        writer.paragraph(f"The swing cannot be fitted: {error}.")
+        writer.paragraph(
+            format_text(
+                translate("SurveyReport", "The swing cannot be fitted: {error}."),
+                error=error_text(error),
+            )
+        )
         return
     exact = fit.coefficients.degrees()
     harmonics = fit.harmonics.as_dict()
@@ -330,14 +457,20 @@ def _swing_fit(writer: ReportWriter, log: Sequence[LogObservation]) -> None:
         [
             n,
             format_deviation(exact[n], 2),
-            f"± {fit.std_deg[n]:.2f}°" if fit.std_deg else "—",
+            f"± {number(fit.std_deg[n], '.2f')}°" if fit.std_deg else "—",
             format_deviation(harmonics[n], 2),
             format_deviation(classical[n], 2) if classical else "—",
         ]
         for n in COEFFICIENT_NAMES
     ]
     writer.table(
-        ["", "Exact", "Std. error", "Harmonics", "Classical (8 headings)"],
+        [
+            "",
+            translate("SurveyReport", "Exact"),
+            translate("SurveyReport", "Std. error"),
+            translate("SurveyReport", "Harmonics"),
+            translate("SurveyReport", "Classical (8 headings)"),
+        ],
         rows,
         [10, 25, 25, 25, 40],
         size=8.5,
@@ -345,24 +478,54 @@ def _swing_fit(writer: ReportWriter, log: Sequence[LogObservation]) -> None:
     )
     if fit.lam is not None:
         k = ShieldingConstants.from_coefficients(fit.coefficients).as_dict()
-        std = f" ± {fit.lambda_std:.4f}" if fit.lambda_std is not None else ""
+        std = f" ± {number(fit.lambda_std, '.4f')}" if fit.lambda_std is not None else ""
         writer.paragraph(
-            f"λ = {fit.lam:.4f}{std} from the deflector (shore {sum(shore) / len(shore):.2f}); M {k['M']:+.2f}°, N {k['N']:.4f}, U {k['U']:+.2f}°, V {k['V']:.4f}."
+            format_text(
+                translate(
+                    "SurveyReport",
+                    "λ = {lam:.4f}{std} from the deflector (shore {shore:.2f}); "
+                    "M {M:+.2f}°, N {N:.4f}, U {U:+.2f}°, V {V:.4f}.",
+                ),
+                lam=fit.lam,
+                std=std,
+                shore=sum(shore) / len(shore),
+                M=k["M"],
+                N=k["N"],
+                U=k["U"],
+                V=k["V"],
+            )
         )
     if fit.sigma_deg is not None:
-        writer.paragraph(f"σ of one deviation {fit.sigma_deg:.2f}° ({fit.dof} degrees of freedom).")
+        writer.paragraph(
+            format_text(
+                translate(
+                    "SurveyReport",
+                    "σ of one deviation {sigma:.2f}° (%n degrees of freedom).",
+                    None,
+                    fit.dof,
+                ),
+                sigma=fit.sigma_deg,
+            )
+        )
     for warning in fit.warnings:
         writer.paragraph(f"⚠ {warning}", size=8.5)
     writer.table(
-        ["Compass", "Observed", "Fitted", "Residual", "Standardised", ""],
+        [
+            translate("SurveyReport", "Compass"),
+            translate("SurveyReport", "Observed"),
+            translate("SurveyReport", "Fitted"),
+            translate("SurveyReport", "Residual"),
+            translate("SurveyReport", "Standardised"),
+            "",
+        ],
         [
             [
                 format_heading(r.compass_deg, 1),
                 format_deviation(r.observed_deg, 2),
                 format_deviation(r.fitted_deg, 2),
                 format_deviation(r.residual_deg, 2),
-                f"{r.standardised:+.1f}",
-                "SUSPECT" if r.suspect else "",
+                number(r.standardised, "+.1f"),
+                translate("SurveyReport", "SUSPECT") if r.suspect else "",
             ]
             for r in fit.residuals
         ],
@@ -378,37 +541,64 @@ def _lambda(writer: ReportWriter, log: Sequence[LogObservation], card: IssuedCar
     observations = main_observations(log, "lambda", need_force=True)
     shore = shore_values(log)
     if not observations or not shore:
-        writer.paragraph("Not enough readings for λ.")
+        writer.paragraph(translate("SurveyReport", "Not enough readings for λ."))
         return
     try:
         fit = fit_lambda(observations, shore, card.card.coefficients if card else None)
     except CompassError as error:
-        writer.paragraph(f"λ cannot be computed: {error}.")
+        writer.paragraph(
+            format_text(
+                translate("SurveyReport", "λ cannot be computed: {error}."), error=error_text(error)
+            )
+        )
         return
     std = (
-        f" ± {fit.lambda_std:.4f} ({100 * fit.relative_std:.2f} %)"
+        format_text(
+            " ± {std:.4f} ({percent:.2f} %)", std=fit.lambda_std, percent=100 * fit.relative_std
+        )
         if fit.lambda_std is not None and fit.relative_std is not None
         else ""
     )
     writer.paragraph(
-        f"λ exact (eq. 4) = {fit.lam:.4f}{std}; by the seed's mean ΣH_k/(nH) = {fit.lambda_mean:.4f} ({100 * fit.mean_error_rel:+.2f} %)."
+        format_text(
+            translate(
+                "SurveyReport",
+                "λ exact (eq. 4) = {lam:.4f}{std}; by the seed's mean ΣH_k/(nH) = {mean:.4f} "
+                "({error:+.2f} %).",
+            ),
+            lam=fit.lam,
+            std=std,
+            mean=fit.lambda_mean,
+            error=100 * fit.mean_error_rel,
+        )
     )
+    needs = 100 * LAMBDA_REQUIRED_REL
     writer.paragraph(
-        ("Known well enough" if fit.adequate else "NOT known well enough")
-        + f" for single-heading updates (needs {100 * LAMBDA_REQUIRED_REL:.1f} %)."
+        format_text(
+            translate(
+                "SurveyReport",
+                "Known well enough for single-heading updates (needs {needs:.1f} %).",
+            )
+            if fit.adequate
+            else translate(
+                "SurveyReport",
+                "NOT known well enough for single-heading updates (needs {needs:.1f} %).",
+            ),
+            needs=needs,
+        )
     )
     for warning in fit.warnings:
         writer.paragraph(f"⚠ {warning}", size=8.5)
 
 
 def _update(writer: ReportWriter, card: IssuedCard | None) -> None:
-    writer.heading("B and C on one heading")
+    writer.heading(translate("SurveyReport", "B and C on one heading"))
     update = card.card.update if card else None
     if update is None:
-        writer.paragraph("The update was not finished.")
+        writer.paragraph(translate("SurveyReport", "The update was not finished."))
         return
     writer.table(
-        ["", "Found now", "Δ = card − now"],
+        ["", translate("SurveyReport", "Found now"), translate("SurveyReport", "Δ = card − now")],
         [
             ["B", format_deviation(update.found_B_deg, 2), format_deviation(update.delta_B_deg, 2)],
             ["C", format_deviation(update.found_C_deg, 2), format_deviation(update.delta_C_deg, 2)],

@@ -21,6 +21,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from urllib.parse import quote
 
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP, translate
 from compass_gui.store.faults import (
     LogConnection,
     LogDamagedError,
@@ -29,8 +30,9 @@ from compass_gui.store.faults import (
     LogWriteError,
     error_code,
     is_damage,
-    translate,
 )
+from compass_gui.store.faults import translate as log_error
+from compass_gui.store.messages import Text
 from compass_gui.store.recovery import quick_check
 
 __all__ = [
@@ -61,7 +63,7 @@ class BackupInfo:
     size: int  # bytes
     cards: int | None = None  # None if it cannot be read
     vessels: int | None = None
-    problem: str = ""  # why it cannot be read, in words ('' if it can)
+    problem: str = ""  # why it cannot be read, in words of the language installed ('' if it can)
 
     @property
     def usable(self) -> bool:
@@ -73,11 +75,12 @@ class BackupInfo:
         return self.taken.astimezone().replace(tzinfo=None)
 
     def describe(self) -> str:
+        """``the backup of 2026-12-13 23:15:00 (3 cards)``, in the language installed."""
         when = self.taken_local.strftime("%Y-%m-%d %H:%M:%S")
         if self.cards is None:
-            return f"the backup of {when}"
-        cards = f"{self.cards} card{'' if self.cards == 1 else 's'}"
-        return f"the backup of {when} ({cards})"
+            return translate("Backup", "the backup of {when}").format(when=when)
+        cards = translate("Backup", "%n card(s)", None, self.cards)
+        return translate("Backup", "the backup of {when} ({cards})").format(when=when, cards=cards)
 
 
 def backup_folder(folder: Path) -> Path:
@@ -121,8 +124,9 @@ def read_backup(path: Path) -> BackupInfo:
         finally:
             connection.close()
     except sqlite3.Error as error:
-        reason = error.reason if isinstance(error, LogError) else str(error)
-        return BackupInfo(path, _taken(path), size, problem=f"cannot be read ({reason})")
+        reason = error.reason_text if isinstance(error, LogError) else str(error)
+        problem = Text(QT_TRANSLATE_NOOP("InputError", "cannot be read ({reason})"), reason=reason)
+        return BackupInfo(path, _taken(path), size, problem=problem.translated())
     return BackupInfo(path, _taken(path), size, int(cards), int(vessels))
 
 
@@ -179,11 +183,19 @@ def write_backup(
         problem = _copy(source, partial)
         if problem:
             raise LogDamagedError(
-                f"the backup {final} does not check out ({problem}); the older backups were kept",
+                QT_TRANSLATE_NOOP(
+                    "InputError",
+                    "the backup {final} does not check out ({problem}); the older backups were kept",
+                ),
                 path=final,
-                reason=f"the copy does not check out ({problem})",
+                reason=Text(
+                    QT_TRANSLATE_NOOP("InputError", "the copy does not check out ({problem})"),
+                    problem=problem,
+                ),
                 code="SQLITE_CORRUPT",
                 action="write",
+                final=final,
+                problem=problem,
             )
         _fsync(partial)
         os.replace(partial, final)
@@ -215,16 +227,19 @@ def _copy(source: sqlite3.Connection, partial: Path) -> str:
             target.close()
     except sqlite3.Error as error:
         if is_damage(error):  # reading the log itself failed
-            raise translate(error, getattr(source, "path", None), "read") from error
-        reason = translate(error, partial, "write").reason
-        cls = LogReadOnlyError if "read-only" in reason else LogWriteError
+            raise log_error(error, getattr(source, "path", None), "read") from error
+        reason = log_error(error, partial, "write").reason_text
+        cls = LogReadOnlyError if "read-only" in str(reason) else LogWriteError
         raise cls(
-            f"could not write a backup in {partial.parent}: {reason}; "
-            "the compass log itself is unchanged",
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "could not write a backup in {folder}: {reason}; the compass log itself is unchanged",
+            ),
             path=partial,
             reason=reason,
             code=error_code(error),
             action="write",
+            folder=partial.parent,
         ) from error
 
 
@@ -263,17 +278,21 @@ def check_backup(path: Path) -> None:
 
     path = Path(path)
 
-    def refuse(why: str) -> LogDamagedError:
+    def refuse(why: str | Text) -> LogDamagedError:
         return LogDamagedError(
-            f"the backup {path} cannot be restored: {why}; the compass log was not changed",
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "the backup {path} cannot be restored: {why}; the compass log was not changed",
+            ),
             path=path,
             reason=why,
             code="SQLITE_CORRUPT",
             action="read",
+            why=why,
         )
 
     if not path.is_file():
-        raise refuse("the file is not there any more")
+        raise refuse(Text(QT_TRANSLATE_NOOP("InputError", "the file is not there any more")))
     try:
         source = open_backup(path)
         try:
@@ -283,13 +302,15 @@ def check_backup(path: Path) -> None:
         finally:
             source.close()
     except sqlite3.Error as error:
-        raise refuse(translate(error, path, "read").reason) from error
+        raise refuse(log_error(error, path, "read").reason_text) from error
     if problem:
-        raise refuse(f"it is damaged ({problem})")
+        raise refuse(
+            Text(QT_TRANSLATE_NOOP("InputError", "it is damaged ({problem})"), problem=problem)
+        )
     if not {"vessel", "card"} <= tables:
-        raise refuse("it is not a compass log")
+        raise refuse(Text(QT_TRANSLATE_NOOP("InputError", "it is not a compass log")))
     if version > SCHEMA_VERSION:
-        raise refuse("it was written by a newer compass-gui")
+        raise refuse(Text(QT_TRANSLATE_NOOP("InputError", "it was written by a newer compass-gui")))
 
 
 def restore_into(path: Path, target: sqlite3.Connection) -> None:
@@ -305,7 +326,7 @@ def restore_into(path: Path, target: sqlite3.Connection) -> None:
     try:
         source.backup(target)
     except sqlite3.Error as error:
-        raise translate(error, getattr(target, "path", None), "write") from error
+        raise log_error(error, getattr(target, "path", None), "write") from error
     finally:
         source.close()
 
@@ -322,13 +343,17 @@ def _fsync(path: Path) -> None:
 
 def _os_error(error: OSError, path: Path) -> LogError:
     reasons = {
-        errno.ENOSPC: "the disk is full",
-        errno.EROFS: "the disk is read-only",
-        errno.EACCES: "access was refused",
+        errno.ENOSPC: QT_TRANSLATE_NOOP("InputError", "the disk is full"),
+        errno.EROFS: QT_TRANSLATE_NOOP("InputError", "the disk is read-only"),
+        errno.EACCES: QT_TRANSLATE_NOOP("InputError", "access was refused"),
     }
-    reason = reasons.get(error.errno or 0, error.strerror or str(error))
+    known = reasons.get(error.errno or 0)
+    reason: str | Text = Text(known) if known else (error.strerror or str(error))
     return LogWriteError(
-        f"could not write the backup {path}: {reason}; the compass log itself is unchanged",
+        QT_TRANSLATE_NOOP(
+            "InputError",
+            "could not write the backup {path}: {reason}; the compass log itself is unchanged",
+        ),
         path=path,
         reason=reason,
         code="",

@@ -23,6 +23,9 @@ from pathlib import Path
 from typing import Any, ClassVar
 from urllib.parse import unquote, urlsplit
 
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP
+from compass_gui.store.messages import Text, Translatable
+
 __all__ = [
     "Fault",
     "ForeignDatabaseError",
@@ -38,15 +41,29 @@ __all__ = [
 ]
 
 
-class LogError(sqlite3.Error):
-    """A failure of the compass log, told in words; ``reason`` is the why alone."""
+class LogError(Translatable, sqlite3.Error):
+    """A failure of the compass log, told in words; ``reason`` is the why alone.
+
+    ``message`` is a template marked ``QT_TRANSLATE_NOOP("InputError", ...)``
+    with its ``values``; ``reason`` is English text (``reason_text`` the same,
+    translatable where it is shown: a :class:`Text`, or SQLite's own words).
+    """
 
     def __init__(
-        self, message: str, *, path: Path | None, reason: str, code: str = "", action: str = ""
+        self,
+        message: str,
+        *,
+        path: Path | None,
+        reason: str | Text,
+        code: str = "",
+        action: str = "",
+        **values: object,
     ) -> None:
-        super().__init__(message)
+        # {path} and {reason} in the template are the path and the reason
+        super().__init__(self._words(message, {"path": path, "reason": reason, **values}))
         self.path = path
-        self.reason = reason  # e.g. "the disk is full"
+        self.reason = str(reason)  # e.g. "the disk is full"
+        self.reason_text: str | Text = reason
         self.code = code  # SQLite's name for it, e.g. "SQLITE_FULL"
         self.action = action  # "write" or "read"
         self.sqlite_errorname = code
@@ -64,14 +81,18 @@ class LogReadOnlyError(LogWriteError):
     """The log cannot be written: a read-only file, folder, disk or file system."""
 
     @classmethod
-    def at_open(cls, path: Path, why: str) -> LogReadOnlyError:
+    def at_open(cls, path: Path, why: str | Text) -> LogReadOnlyError:
         return cls(
-            f"the compass log {path} is read-only ({why}); make it writable or start with "
-            "--data-dir on another folder",
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "the compass log {path} is read-only ({why}); make it writable or start with "
+                "--data-dir on another folder",
+            ),
             path=path,
-            reason="the compass log is read-only",
+            reason=Text(_READ_ONLY),
             code="SQLITE_READONLY",
             action="write",
+            why=why,
         )
 
 
@@ -87,37 +108,84 @@ class ForeignDatabaseError(LogError, sqlite3.DatabaseError):
     """The file is an SQLite database, but someone else's: refused, left as it is."""
 
 
-# SQLite's primary result code → the reason in words and what the user can do.
+_READ_ONLY = QT_TRANSLATE_NOOP("InputError", "the compass log is read-only")
+_BUSY = QT_TRANSLATE_NOOP("InputError", "another program is using the compass log")
+_CLOSE_IT = QT_TRANSLATE_NOOP("InputError", "close it and try again")
+_REFUSED = QT_TRANSLATE_NOOP("InputError", "the operating system refused access")
+_PERMISSIONS = QT_TRANSLATE_NOOP("InputError", "check the file's permissions")
+
+# SQLite's primary result code → the reason in words and what the user can do (templates
+# marked for translation in the context "InputError"). The disk error has a reason for
+# writing and one for reading.
 _REASONS: dict[str, tuple[str, str]] = {
-    "SQLITE_FULL": ("the disk is full", "free some space and try again"),
+    "SQLITE_FULL": (
+        QT_TRANSLATE_NOOP("InputError", "the disk is full"),
+        QT_TRANSLATE_NOOP("InputError", "free some space and try again"),
+    ),
     "SQLITE_READONLY": (
-        "the compass log is read-only",
-        "make it writable, or start with --data-dir on another folder",
+        _READ_ONLY,
+        QT_TRANSLATE_NOOP(
+            "InputError", "make it writable, or start with --data-dir on another folder"
+        ),
     ),
     "SQLITE_IOERR": (
-        "the disk could not be {written}",
-        "check that the disk is still there and works, then try again",
+        QT_TRANSLATE_NOOP("InputError", "the disk could not be written"),
+        QT_TRANSLATE_NOOP(
+            "InputError", "check that the disk is still there and works, then try again"
+        ),
     ),
-    "SQLITE_BUSY": ("another program is using the compass log", "close it and try again"),
-    "SQLITE_LOCKED": ("another program is using the compass log", "close it and try again"),
+    "SQLITE_BUSY": (_BUSY, _CLOSE_IT),
+    "SQLITE_LOCKED": (_BUSY, _CLOSE_IT),
     "SQLITE_CORRUPT": (
-        "the compass log is damaged",
-        "restart compass-gui: it sets the damaged log aside and offers the latest backup",
+        QT_TRANSLATE_NOOP("InputError", "the compass log is damaged"),
+        QT_TRANSLATE_NOOP(
+            "InputError",
+            "restart compass-gui: it sets the damaged log aside and offers the latest backup",
+        ),
     ),
     "SQLITE_NOTADB": (
-        "the file is not a compass log (not an SQLite database)",
-        "restart compass-gui: it sets the file aside and offers the latest backup",
+        QT_TRANSLATE_NOOP("InputError", "the file is not a compass log (not an SQLite database)"),
+        QT_TRANSLATE_NOOP(
+            "InputError",
+            "restart compass-gui: it sets the file aside and offers the latest backup",
+        ),
     ),
     "SQLITE_CANTOPEN": (
-        "the file could not be opened",
-        "check that its folder exists and can be written",
+        QT_TRANSLATE_NOOP("InputError", "the file could not be opened"),
+        QT_TRANSLATE_NOOP("InputError", "check that its folder exists and can be written"),
     ),
-    "SQLITE_PERM": ("the operating system refused access", "check the file's permissions"),
-    "SQLITE_AUTH": ("the operating system refused access", "check the file's permissions"),
-    "SQLITE_NOMEM": ("the computer ran out of memory", "close other programs and try again"),
-    "SQLITE_TOOBIG": ("the record is too large", "shorten it"),
-    "SQLITE_NOLFS": ("the file is too large for this system", ""),
-    "SQLITE_MISUSE": ("the compass log is closed", ""),
+    "SQLITE_PERM": (_REFUSED, _PERMISSIONS),
+    "SQLITE_AUTH": (_REFUSED, _PERMISSIONS),
+    "SQLITE_NOMEM": (
+        QT_TRANSLATE_NOOP("InputError", "the computer ran out of memory"),
+        QT_TRANSLATE_NOOP("InputError", "close other programs and try again"),
+    ),
+    "SQLITE_TOOBIG": (
+        QT_TRANSLATE_NOOP("InputError", "the record is too large"),
+        QT_TRANSLATE_NOOP("InputError", "shorten it"),
+    ),
+    "SQLITE_NOLFS": (QT_TRANSLATE_NOOP("InputError", "the file is too large for this system"), ""),
+    "SQLITE_MISUSE": (QT_TRANSLATE_NOOP("InputError", "the compass log is closed"), ""),
+}
+_READ_FAILED = {"SQLITE_IOERR": QT_TRANSLATE_NOOP("InputError", "the disk could not be read")}
+
+# what failed: (action, whether the log's path is known) → the words
+_WHAT = {
+    ("write", True): QT_TRANSLATE_NOOP("InputError", "could not save to the compass log {path}"),
+    ("write", False): QT_TRANSLATE_NOOP("InputError", "could not save to the compass log"),
+    ("read", True): QT_TRANSLATE_NOOP("InputError", "could not read the compass log {path}"),
+    ("read", False): QT_TRANSLATE_NOOP("InputError", "could not read the compass log"),
+}
+# the whole message: (action, with advice) → the template
+_MESSAGE = {
+    ("write", True): QT_TRANSLATE_NOOP(
+        "InputError", "{what}: {reason}; nothing of this change was saved — {advice}"
+    ),
+    ("write", False): QT_TRANSLATE_NOOP(
+        "InputError", "{what}: {reason}; nothing of this change was saved"
+    ),
+    ("read", True): QT_TRANSLATE_NOOP("InputError", "{what}: {reason} — {advice}"),
+    ("read", False): "{what}: {reason}",
 }
 
 # Errors raised without a code (made in Python, or injected by a test): known by their text.
@@ -162,21 +230,29 @@ def translate(error: sqlite3.Error, path: Path | None, action: str = "write") ->
     if isinstance(error, LogError):
         return error
     code = error_code(error)
-    where = f"the compass log {path}" if path else "the compass log"
-    what = f"could not save to {where}" if action == "write" else f"could not read {where}"
+    writing = "write" if action == "write" else "read"
+    what = Text(_WHAT[writing, bool(path)], path=path) if path else Text(_WHAT[writing, False])
     if code == "SQLITE_CONSTRAINT" or isinstance(error, sqlite3.IntegrityError):
-        reason = f"the change breaks a rule of the log ({error})"
+        broken = Text(
+            QT_TRANSLATE_NOOP("InputError", "the change breaks a rule of the log ({error})"),
+            error=str(error),
+        )
         return LogRefusedError(
-            f"{what}: {reason}; nothing of this change was saved",
+            _MESSAGE["write", False],
             path=path,
-            reason=reason,
+            reason=broken,
             code=code or "SQLITE_CONSTRAINT",
             action=action,
+            what=what,
         )
-    reason, advice = _REASONS.get(code, (str(error), ""))
-    reason = reason.format(written="written" if action == "write" else "read")
-    tail = "; nothing of this change was saved" if action == "write" else ""
-    message = f"{what}: {reason}{tail}" + (f" — {advice}" if advice else "")
+    words, advice = _REASONS.get(code, ("", ""))
+    if writing == "read":
+        words = _READ_FAILED.get(code, words)
+    reason: str | Text = Text(words) if words else str(error)  # SQLite's own words if unknown
+    values: dict[str, object] = {"what": what}
+    if advice:
+        values["advice"] = Text(advice)
+    message = _MESSAGE[writing, bool(advice)]
     cls: type[LogError]
     if code in _DAMAGE:
         cls = LogDamagedError
@@ -189,7 +265,7 @@ def translate(error: sqlite3.Error, path: Path | None, action: str = "write") ->
         cls = LogWriteError if action == "write" else LogReadError
     else:
         cls = _mixed(type(error))
-    translated = cls(message, path=path, reason=reason, code=code, action=action)
+    translated = cls(message, path=path, reason=reason, code=code, action=action, **values)
     translated.sqlite_errorcode = getattr(error, "sqlite_errorcode", None)  # type: ignore[assignment]  # None for errors made in Python
     return translated
 

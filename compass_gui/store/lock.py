@@ -20,6 +20,9 @@ import os
 import sys
 from pathlib import Path
 
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP
+from compass_gui.store.messages import Translatable
+
 __all__ = ["LOCK_NAME", "LogLock", "LogLockedError"]
 
 LOCK_NAME = "compass-log.lock"  # beside the database, Windows only
@@ -29,14 +32,21 @@ LOCK_NAME = "compass-log.lock"  # beside the database, Windows only
 _HELD: set[tuple[int, int]] = set()
 
 
-class LogLockedError(RuntimeError):
+class LogLockedError(Translatable, RuntimeError):
     """Another program has this compass log open."""
+
+    def __init__(self, template: str, /, **values: object) -> None:
+        super().__init__(self._words(template, values))
 
 
 def _refused(folder: Path) -> LogLockedError:
     return LogLockedError(
-        f"the compass log in {folder} is open in another compass-gui; "
-        "close that one first (two programs writing one log could lose readings)"
+        QT_TRANSLATE_NOOP(
+            "InputError",
+            "the compass log in {folder} is open in another compass-gui; "
+            "close that one first (two programs writing one log could lose readings)",
+        ),
+        folder=folder,
     )
 
 

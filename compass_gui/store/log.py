@@ -32,7 +32,8 @@ from typing import Any, NamedTuple, TypeVar
 
 from compass_gui.core.card_check import card_seal, check_card
 from compass_gui.core.coefficients import ExactCoefficients
-from compass_gui.core.errors import CompassError, InputError
+from compass_gui.core.errors import CompassError, InputError, error_text
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP, Translator, english, format_text, translate
 from compass_gui.core.json_fields import Field, loads, short_repr
 from compass_gui.core.position import TIME_EXAMPLE, Position, parse_utc
 from compass_gui.core.record_json import read_conditions
@@ -74,6 +75,7 @@ from compass_gui.store.faults import (
     is_damage,
 )
 from compass_gui.store.lock import LOCK_NAME, LogLock
+from compass_gui.store.messages import Text, Translatable
 from compass_gui.store.recovery import RecoveryReport, quick_check, set_aside, wal_problem
 from compass_gui.store.schema import migrate
 
@@ -92,16 +94,45 @@ DATABASE_NAME = "compass-log.sqlite3"
 T = TypeVar("T", int, float, str)
 
 
-class RecordNotFoundError(LookupError):
+class RecordNotFoundError(Translatable, LookupError):
     """No such vessel, compass, card or survey in the log."""
 
+    def __init__(self, template: str, /, **values: object) -> None:
+        super().__init__(self._words(template, values))
 
-class HasRecordsError(RuntimeError):
+
+class HasRecordsError(Translatable, RuntimeError):
     """Deleting would take cards, surveys or checks with it, and that was not confirmed."""
 
-    def __init__(self, what: str, count: RecordCount) -> None:
+    def __init__(self, what: str | Text, count: RecordCount) -> None:
         self.count = count
-        super().__init__(f"{what} has {count.describe()}; deleting it would delete them too")
+        template = QT_TRANSLATE_NOOP(
+            "InputError", "{what} has {records}; deleting it would delete them too"
+        )
+        super().__init__(self._words(template, {"what": what, "records": count}))
+
+
+# what the log holds, as named when it is not there: the record's kind → the words
+_RECORDS = {
+    "vessel": QT_TRANSLATE_NOOP("InputError", "vessel {id}"),
+    "compass": QT_TRANSLATE_NOOP("InputError", "compass {id}"),
+    "card": QT_TRANSLATE_NOOP("InputError", "card {id}"),
+    "survey": QT_TRANSLATE_NOOP("InputError", "survey {id}"),
+    "check": QT_TRANSLATE_NOOP("InputError", "check {id}"),
+    "observation": QT_TRANSLATE_NOOP("InputError", "observation {id}"),
+}
+_UNSTORED = {
+    "vessel": QT_TRANSLATE_NOOP("InputError", "the vessel has not been stored yet"),
+    "compass": QT_TRANSLATE_NOOP("InputError", "the compass has not been stored yet"),
+    "card": QT_TRANSLATE_NOOP("InputError", "the card has not been stored yet"),
+    "survey": QT_TRANSLATE_NOOP("InputError", "the survey has not been stored yet"),
+    "check": QT_TRANSLATE_NOOP("InputError", "the check has not been stored yet"),
+}
+_NOT_IN_LOG = QT_TRANSLATE_NOOP("InputError", "{what} is not in the compass log")
+
+
+def _not_found(kind: str, record_id: int) -> RecordNotFoundError:
+    return RecordNotFoundError(_NOT_IN_LOG, what=Text(_RECORDS[kind], id=record_id))
 
 
 @dataclass(frozen=True)
@@ -120,17 +151,26 @@ class RecordCount:
         return bool(self.cards or self.surveys or self.checks)
 
     def describe(self) -> str:
-        parts = []
-        for count, one, many in (
-            (self.compasses, "compass", "compasses"),
-            (self.cards, "card", "cards"),
-            (self.surveys, "survey", "surveys"),
-            (self.observations, "observation", "observations"),
-            (self.checks, "check of the compass error", "checks of the compass error"),
-        ):
-            if count:
-                parts.append(f"{count} {one if count == 1 else many}")
-        return ", ".join(parts) if parts else "nothing recorded"
+        """``2 cards, 1 survey``, in the language installed."""
+        return self._words(translate)
+
+    def translated(self) -> str:
+        return self._words(translate)
+
+    def __str__(self) -> str:
+        return self._words(english)
+
+    def _words(self, translate: Translator) -> str:
+        """Said with ``translate`` (the installed language, or English); the calls are lupdate's."""
+        said = [
+            (self.compasses, translate("Log", "%n compass(es)", None, self.compasses)),
+            (self.cards, translate("Log", "%n card(s)", None, self.cards)),
+            (self.surveys, translate("Log", "%n survey(s)", None, self.surveys)),
+            (self.observations, translate("Log", "%n observation(s)", None, self.observations)),
+            (self.checks, translate("Log", "%n check(s) of the compass error", None, self.checks)),
+        ]
+        parts = [text for count, text in said if count]
+        return ", ".join(parts) if parts else translate("Log", "nothing recorded")
 
 
 class CardRow(NamedTuple):
@@ -164,6 +204,11 @@ class LogOutline:
 
 # what a card whose date of issue cannot be read is listed with (as CompassLog._card gives it)
 _NO_DATE = dt.date(1900, 1, 1)
+_DEGREES_EXPECTED = QT_TRANSLATE_NOOP("InputError", "expected a number of degrees, got {value}")
+_POSITIVE_READING = QT_TRANSLATE_NOOP(
+    "InputError", "a deflector reading is a positive number, not {value}"
+)
+_JSON_EXPECTED = QT_TRANSLATE_NOOP("InputError", "expected JSON text, got {value}")
 _KINDS: frozenset[str] = frozenset(CARD_KINDS)
 _COMPASS_ORDER = (
     "CASE position WHEN 'standard' THEN 0 WHEN 'steering' THEN 1 ELSE 2 END, serial, id"
@@ -186,11 +231,11 @@ def _close(one: float | None, other: float | None) -> bool:
 def _stored_conditions(stored: object) -> CardConditions:
     """A card's conditions column; InputError naming the field (``conditions.field_h_ut: …``) if unreadable."""
     if not isinstance(stored, str | bytes):
-        raise InputError("conditions", f"expected JSON text, got {type(stored).__name__}")
+        raise InputError("conditions", _JSON_EXPECTED, value=type(stored).__name__)
     try:
         value = loads(stored)
     except InputError as error:  # not JSON at all (or NaN in it): the column is the field
-        raise InputError("conditions", error.message) from None
+        raise error.with_field("conditions") from None
     return read_conditions(Field(value, "conditions"))
 
 
@@ -207,15 +252,19 @@ def _stored_position(lat: object, lon: object) -> Position | None:
         return None
     for name, value, other in (("lat", lat, "lon"), ("lon", lon, "lat")):
         if value is None:
-            raise InputError(name, f"is missing, though {other} is given")
+            raise InputError(
+                name,
+                QT_TRANSLATE_NOOP("InputError", "is missing, though {other} is given"),
+                other=other,
+            )
         # text or a blob in a REAL column: SQLite keeps what it cannot convert as it is
         if isinstance(value, bool) or not isinstance(value, int | float):
-            raise InputError(name, f"expected a number of degrees, got {short_repr(value)}")
+            raise InputError(name, _DEGREES_EXPECTED, value=short_repr(value))
     assert isinstance(lat, int | float) and isinstance(lon, int | float)  # checked just above
     try:
         return Position(float(lat), float(lon))
     except InputError as error:  # Position says latitude / longitude: name the column
-        raise InputError("lat" if error.field == "latitude" else "lon", error.message) from None
+        raise error.with_field("lat" if error.field == "latitude" else "lon") from None
 
 
 def _stored_time(stored: object) -> dt.datetime | None:
@@ -228,7 +277,10 @@ def _stored_time(stored: object) -> dt.datetime | None:
         return None
     if not isinstance(stored, str):
         raise InputError(
-            "observed", f"expected a time like {TIME_EXAMPLE}, got {short_repr(stored)}"
+            "observed",
+            QT_TRANSLATE_NOOP("InputError", "expected a time like {example}, got {value}"),
+            example=TIME_EXAMPLE,
+            value=short_repr(stored),
         )
     return parse_utc(stored, "observed", assume_utc=False)
 
@@ -246,14 +298,25 @@ def _where_and_when(row: sqlite3.Row) -> tuple[Position | None, dt.datetime | No
     try:
         position = _stored_position(row["lat"], row["lon"])
     except InputError as error:
-        problems.append(f"position left out ({error})")
+        problems.append(
+            format_text(translate("Log", "position left out ({error})"), error=error_text(error))
+        )
     try:
         observed = _stored_time(row["observed"])
     except InputError as error:
-        problems.append(f"time left out ({error})")
+        problems.append(
+            format_text(translate("Log", "time left out ({error})"), error=error_text(error))
+        )
     if not problems:
         return position, observed, ""
-    return position, observed, f"[damaged in the compass log: {'; '.join(problems)}]"
+    return position, observed, _damage_note(problems)
+
+
+def _damage_note(problems: Sequence[str]) -> str:
+    """``[damaged in the compass log: …]``, said in the language installed (never stored)."""
+    return format_text(
+        translate("Log", "[damaged in the compass log: {problems}]"), problems="; ".join(problems)
+    )
 
 
 # --- the compass error book's rows ---------------------------------------------------------
@@ -264,10 +327,14 @@ _CHECK_SOURCE_SET: frozenset[str] = frozenset(CHECK_SOURCES)
 def _stored_degrees(value: object, name: str) -> float:
     """A check's heading or deviation column: a finite number; InputError naming the column."""
     if isinstance(value, bool) or not isinstance(value, int | float):
-        raise InputError(name, f"expected a number of degrees, got {short_repr(value)}")
+        raise InputError(name, _DEGREES_EXPECTED, value=short_repr(value))
     number = float(value)
     if not math.isfinite(number):
-        raise InputError(name, f"{short_repr(value)} is not a number")
+        raise InputError(
+            name,
+            QT_TRANSLATE_NOOP("InputError", "{value} is not a number"),
+            value=short_repr(value),
+        )
     return number
 
 
@@ -275,44 +342,58 @@ def _stored_flag(value: object, name: str) -> bool:
     """An INTEGER 0/1 column (automatic, excluded); InputError naming it for anything else."""
     if isinstance(value, int) and not isinstance(value, bool) and value in (0, 1):
         return bool(value)
-    raise InputError(name, f"expected 0 or 1, got {short_repr(value)}")
+    raise InputError(
+        name,
+        QT_TRANSLATE_NOOP("InputError", "expected 0 or 1, got {value}"),
+        value=short_repr(value),
+    )
 
 
 def _stored_text(value: object, name: str) -> str:
     if not isinstance(value, str):
-        raise InputError(name, f"expected text, got {short_repr(value)}")
+        raise InputError(
+            name,
+            QT_TRANSLATE_NOOP("InputError", "expected text, got {value}"),
+            value=short_repr(value),
+        )
     return value
 
 
 def _stored_inputs(stored: object) -> dict[str, Any]:
     """A check's ``inputs`` column: a JSON object (NaN refused); InputError naming the column."""
     if not isinstance(stored, str | bytes):
-        raise InputError("inputs", f"expected JSON text, got {short_repr(stored)}")
+        raise InputError("inputs", _JSON_EXPECTED, value=short_repr(stored))
     try:
         value = loads(stored)
     except InputError as error:
-        raise InputError("inputs", error.message) from None
+        raise error.with_field("inputs") from None
     if not isinstance(value, dict):
-        raise InputError("inputs", f"expected a JSON object, got {short_repr(value)}")
+        raise InputError(
+            "inputs",
+            QT_TRANSLATE_NOOP("InputError", "expected a JSON object, got {value}"),
+            value=short_repr(value),
+        )
     return value
 
 
 def _stored_forces(stored: object) -> tuple[float, ...]:
     """A check's ``forces`` column: a JSON list of positive readings; InputError naming the column."""
     if not isinstance(stored, str | bytes):
-        raise InputError("forces", f"expected JSON text, got {short_repr(stored)}")
+        raise InputError("forces", _JSON_EXPECTED, value=short_repr(stored))
     try:
         value = loads(stored)
     except InputError as error:
-        raise InputError("forces", error.message) from None
+        raise error.with_field("forces") from None
     if not isinstance(value, list):
-        raise InputError("forces", f"expected a list of readings, got {short_repr(value)}")
+        raise InputError(
+            "forces",
+            QT_TRANSLATE_NOOP("InputError", "expected a list of readings, got {value}"),
+            value=short_repr(value),
+        )
     forces = []
     for item in value:
         if isinstance(item, bool) or not isinstance(item, int | float) or not item > 0:
-            raise InputError(
-                "forces", f"a deflector reading is a positive number, not {short_repr(item)}"
-            )
+            raise InputError("forces", _POSITIVE_READING, value=short_repr(item))
         forces.append(float(item))
     return tuple(forces)
 
@@ -321,11 +402,13 @@ def _stored_shore_force(stored: object) -> float | None:
     if stored is None:
         return None
     if isinstance(stored, bool) or not isinstance(stored, int | float):
-        raise InputError("shore_force", f"expected a number, got {short_repr(stored)}")
-    if not (math.isfinite(stored) and stored > 0):
         raise InputError(
-            "shore_force", f"a deflector reading is a positive number, not {short_repr(stored)}"
+            "shore_force",
+            QT_TRANSLATE_NOOP("InputError", "expected a number, got {value}"),
+            value=short_repr(stored),
         )
+    if not (math.isfinite(stored) and stored > 0):
+        raise InputError("shore_force", _POSITIVE_READING, value=short_repr(stored))
     return float(stored)
 
 
@@ -347,16 +430,23 @@ def _stored_check(row: sqlite3.Row | dict[str, Any]) -> tuple[CompassCheck, list
     """
     compass_id = row["compass_id"]
     if isinstance(compass_id, bool) or not isinstance(compass_id, int):
-        raise InputError("compass_id", f"expected a compass's id, got {short_repr(compass_id)}")
+        raise InputError(
+            "compass_id",
+            QT_TRANSLATE_NOOP("InputError", "expected a compass's id, got {value}"),
+            value=short_repr(compass_id),
+        )
     observed = _stored_time(row["observed"])
     if observed is None:
-        raise InputError("observed", "is missing")
+        raise InputError("observed", QT_TRANSLATE_NOOP("InputError", "is missing"))
     compass_deg = _stored_degrees(row["compass_deg"], "compass_deg")
     deviation_deg = _stored_degrees(row["deviation_deg"], "deviation_deg")
     source = row["source"]
     if not isinstance(source, str) or source not in _CHECK_SOURCE_SET:
         raise InputError(
-            "source", f"expected one of {', '.join(CHECK_SOURCES)}, got {short_repr(source)}"
+            "source",
+            QT_TRANSLATE_NOOP("InputError", "expected one of {sources}, got {value}"),
+            sources=", ".join(CHECK_SOURCES),
+            value=short_repr(source),
         )
 
     problems: list[InputError] = []
@@ -367,23 +457,56 @@ def _stored_check(row: sqlite3.Row | dict[str, Any]) -> tuple[CompassCheck, list
             return read(value)
         except InputError as error:
             problems.append(error)
-            told.append(f"{what} ({error})")
+            told.append(format_text(translate("Log", what), error=error_text(error)))
             return default
 
     position = kept(
-        lambda _: _stored_position(row["lat"], row["lon"]), None, None, "position left out"
+        lambda _: _stored_position(row["lat"], row["lon"]),
+        None,
+        None,
+        QT_TRANSLATE_NOOP("Log", "position left out ({error})"),
     )
-    inputs = kept(_stored_inputs, row["inputs"], {}, "inputs left out")
-    forces = kept(_stored_forces, row["forces"], (), "deflector readings left out")
-    shore = kept(_stored_shore_force, row["shore_force"], None, "shore reading left out")
-    observer = kept(lambda v: _stored_text(v, "observer"), row["observer"], "", "observer left out")
-    note = kept(lambda v: _stored_text(v, "note"), row["note"], "", "note left out")
+    inputs = kept(
+        _stored_inputs, row["inputs"], {}, QT_TRANSLATE_NOOP("Log", "inputs left out ({error})")
+    )
+    forces = kept(
+        _stored_forces,
+        row["forces"],
+        (),
+        QT_TRANSLATE_NOOP("Log", "deflector readings left out ({error})"),
+    )
+    shore = kept(
+        _stored_shore_force,
+        row["shore_force"],
+        None,
+        QT_TRANSLATE_NOOP("Log", "shore reading left out ({error})"),
+    )
+    observer = kept(
+        lambda v: _stored_text(v, "observer"),
+        row["observer"],
+        "",
+        QT_TRANSLATE_NOOP("Log", "observer left out ({error})"),
+    )
+    note = kept(
+        lambda v: _stored_text(v, "note"),
+        row["note"],
+        "",
+        QT_TRANSLATE_NOOP("Log", "note left out ({error})"),
+    )
     automatic = kept(
-        lambda v: _stored_flag(v, "automatic"), row["automatic"], False, "taken as typed"
+        lambda v: _stored_flag(v, "automatic"),
+        row["automatic"],
+        False,
+        QT_TRANSLATE_NOOP("Log", "taken as typed ({error})"),
     )
-    excluded = kept(lambda v: _stored_flag(v, "excluded"), row["excluded"], True, "excluded")
+    excluded = kept(
+        lambda v: _stored_flag(v, "excluded"),
+        row["excluded"],
+        True,
+        QT_TRANSLATE_NOOP("Log", "excluded ({error})"),
+    )
     if problems:
-        note = f"{note} [damaged in the compass log: {'; '.join(told)}]".strip()
+        note = f"{note} {_damage_note(told)}".strip()
     try:
         check = CompassCheck(
             compass_id,
@@ -403,7 +526,7 @@ def _stored_check(row: sqlite3.Row | dict[str, Any]) -> tuple[CompassCheck, list
         )
     except InputError as error:  # a heading of 400°, a deviation of 95°: refused, the column named
         column = {"compass heading": "compass_deg", "deviation": "deviation_deg"}
-        raise InputError(column.get(error.field, error.field), error.message) from None
+        raise error.with_field(column.get(error.field, error.field)) from None
     return check, problems
 
 
@@ -600,12 +723,12 @@ class CompassLog:
             prune_backups(self.folder)
             return safety
 
-    def _one(self, sql: str, args: Sequence[Any], what: str) -> sqlite3.Row:
+    def _one(self, sql: str, args: Sequence[Any], what: Text) -> sqlite3.Row:
         cursor = self._db.execute(sql, args)
         cursor.row_factory = sqlite3.Row
         row = cursor.fetchone()
         if row is None:
-            raise RecordNotFoundError(f"{what} is not in the compass log")
+            raise RecordNotFoundError(_NOT_IN_LOG, what=what)
         return row
 
     def _all(self, sql: str, args: Sequence[Any] = ()) -> list[sqlite3.Row]:
@@ -628,7 +751,11 @@ class CompassLog:
     def vessel(self, vessel_id: int | None) -> Vessel:
         vessel_id = self._id(vessel_id, "vessel")
         return self._vessel(
-            self._one("SELECT * FROM vessel WHERE id = ?", (vessel_id,), f"vessel {vessel_id}")
+            self._one(
+                "SELECT * FROM vessel WHERE id = ?",
+                (vessel_id,),
+                Text(_RECORDS["vessel"], id=vessel_id),
+            )
         )
 
     def add_vessel(self, vessel: Vessel) -> Vessel:
@@ -666,7 +793,9 @@ class CompassLog:
         vessel = self.vessel(vessel_id)
         count = self.vessel_records(vessel_id)
         if count.has_records and not with_records:
-            raise HasRecordsError(f"vessel {vessel.name}", count)
+            raise HasRecordsError(
+                Text(QT_TRANSLATE_NOOP("InputError", "vessel {name}"), name=vessel.name), count
+            )
         with self.transaction():
             self._db.execute("DELETE FROM vessel WHERE id = ?", (vessel_id,))
 
@@ -690,7 +819,11 @@ class CompassLog:
     def compass(self, compass_id: int | None) -> Compass:
         compass_id = self._id(compass_id, "compass")
         return self._compass(
-            self._one("SELECT * FROM compass WHERE id = ?", (compass_id,), f"compass {compass_id}")
+            self._one(
+                "SELECT * FROM compass WHERE id = ?",
+                (compass_id,),
+                Text(_RECORDS["compass"], id=compass_id),
+            )
         )
 
     def add_compass(self, compass: Compass) -> Compass:
@@ -766,11 +899,14 @@ class CompassLog:
                 issued=issued,
                 kind=row["kind"] if row["kind"] in CARD_KINDS else "imported",
                 coefficients=ExactCoefficients(),
-                notes="(damaged in the compass log)",
+                notes=translate("Log", "(damaged in the compass log)"),
                 previous_id=row["previous_id"],
                 survey_id=row["survey_id"],
                 id=row["id"],
-                damage=f"a stored value cannot be read ({error})",
+                damage=format_text(
+                    translate("Log", "a stored value cannot be read ({error})"),
+                    error=error_text(error),
+                ),
             )
 
     @staticmethod
@@ -810,7 +946,9 @@ class CompassLog:
     def card(self, card_id: int | None) -> Card:
         card_id = self._id(card_id, "card")
         return self._card(
-            self._one("SELECT * FROM card WHERE id = ?", (card_id,), f"card {card_id}")
+            self._one(
+                "SELECT * FROM card WHERE id = ?", (card_id,), Text(_RECORDS["card"], id=card_id)
+            )
         )
 
     def current_card(self, compass_id: int | None) -> Card | None:
@@ -921,7 +1059,11 @@ class CompassLog:
             observations = tuple(self.card_observations(card))
         except CompassError as error:
             if not card.damage:
-                card = replace(card, damage=f"the swing it was made from cannot be read ({error})")
+                damage = format_text(
+                    translate("Log", "the swing it was made from cannot be read ({error})"),
+                    error=error_text(error),
+                )
+                card = replace(card, damage=damage)
         # the card in force is the newest by date of issue, then by entry: the last of cards()
         is_current = index == len(cards) - 1
         return IssuedCard(
@@ -968,7 +1110,11 @@ class CompassLog:
     def survey(self, survey_id: int | None) -> Survey:
         survey_id = self._id(survey_id, "survey")
         return self._survey(
-            self._one("SELECT * FROM survey WHERE id = ?", (survey_id,), f"survey {survey_id}")
+            self._one(
+                "SELECT * FROM survey WHERE id = ?",
+                (survey_id,),
+                Text(_RECORDS["survey"], id=survey_id),
+            )
         )
 
     def add_survey(self, survey: Survey) -> Survey:
@@ -1007,7 +1153,7 @@ class CompassLog:
             (json.dumps(state), place, observer, survey_id),
         )
         if cursor.rowcount == 0:
-            raise RecordNotFoundError(f"survey {survey_id} is not in the compass log")
+            raise _not_found("survey", survey_id)
 
     def finish_survey(self, survey_id: int | None, status: str = "finished") -> None:
         survey_id = self._id(survey_id, "survey")
@@ -1086,7 +1232,7 @@ class CompassLog:
             "UPDATE observation SET withdrawn = 1 WHERE id = ?", (observation_id,)
         )
         if cursor.rowcount == 0:
-            raise RecordNotFoundError(f"observation {observation_id} is not in the compass log")
+            raise _not_found("observation", observation_id)
 
     # --- the compass error book --------------------------------------------------------
 
@@ -1102,17 +1248,29 @@ class CompassLog:
         compass_id = self._id(check.compass_id, "compass")
         self.compass(compass_id)
         if check.id is not None:
-            raise InputError("check", f"is already in the compass log (check {check.id})")
+            raise InputError(
+                "check",
+                QT_TRANSLATE_NOOP("InputError", "is already in the compass log (check {id})"),
+                id=check.id,
+            )
         position = check.position
         lat, lon = (position.lat_deg, position.lon_deg) if position is not None else (None, None)
         try:
             inputs = json.dumps(check.inputs, ensure_ascii=False, allow_nan=False)
         except (TypeError, ValueError) as error:  # NaN, a set, an object: not JSON
-            raise InputError("inputs", f"cannot be kept in the log ({error})") from None
+            raise InputError(
+                "inputs",
+                QT_TRANSLATE_NOOP("InputError", "cannot be kept in the log ({error})"),
+                error=str(error),
+            ) from None
         try:
             forces = json.dumps([float(f) for f in check.forces], allow_nan=False)
         except (TypeError, ValueError):
-            raise InputError("forces", f"{short_repr(check.forces)} are not readings") from None
+            raise InputError(
+                "forces",
+                QT_TRANSLATE_NOOP("InputError", "{value} are not readings"),
+                value=short_repr(check.forces),
+            ) from None
         row: dict[str, Any] = {
             "id": None,
             "compass_id": compass_id,
@@ -1132,7 +1290,7 @@ class CompassLog:
         }
         _, problems = _stored_check(row)  # raises for what the check itself cannot be
         if problems:
-            raise InputError(problems[0].field, problems[0].message)
+            raise problems[0]
         cursor = self._db.execute(
             """INSERT INTO compass_check (compass_id, observed, compass_deg, deviation_deg, source, inputs,
                    lat, lon, forces, shore_force, observer, automatic, excluded, note, entered)
@@ -1195,13 +1353,17 @@ class CompassLog:
         """One check; RecordNotFoundError if absent, InputError naming the column if unreadable."""
         check_id = self._id(check_id, "check")
         row = self._one(
-            "SELECT * FROM compass_check WHERE id = ?", (check_id,), f"check {check_id}"
+            "SELECT * FROM compass_check WHERE id = ?",
+            (check_id,),
+            Text(_RECORDS["check"], id=check_id),
         )
         try:
             check, _ = _stored_check(row)
         except InputError as error:
             raise InputError(
-                f"check {check_id}", f"cannot be read in the compass log ({error})"
+                f"check {check_id}",
+                QT_TRANSLATE_NOOP("InputError", "cannot be read in the compass log ({error})"),
+                error=error,
             ) from None
         return check
 
@@ -1369,7 +1531,7 @@ class CompassLog:
     @staticmethod
     def _id(value: int | None, what: str) -> int:
         if value is None:
-            raise RecordNotFoundError(f"the {what} has not been stored yet")
+            raise RecordNotFoundError(_UNSTORED[what])
         return value
 
 
@@ -1379,8 +1541,8 @@ class CompassLog:
 class _Damaged(Exception):
     """The log at hand is damaged; ``connection`` (if any) is still open on it."""
 
-    def __init__(self, reason: str, connection: sqlite3.Connection | None) -> None:
-        super().__init__(reason)
+    def __init__(self, reason: str | Text, connection: sqlite3.Connection | None) -> None:
+        super().__init__(str(reason))
         self.reason = reason
         self.connection = connection
 
@@ -1388,7 +1550,7 @@ class _Damaged(Exception):
         if self.connection is not None:
             self.connection.close()
         return LogDamagedError(
-            f"the compass log {path} is damaged ({self.reason})",
+            QT_TRANSLATE_NOOP("InputError", "the compass log {path} is damaged ({reason})"),
             path=path,
             reason=self.reason,
             code="SQLITE_CORRUPT",
@@ -1401,21 +1563,30 @@ def _sqlite_words(error: BaseException) -> str:
     return str(error.__cause__ or error) if isinstance(error, LogError) else str(error)
 
 
-def _why_read_only(folder: Path, path: Path, error: BaseException | None = None) -> str:
-    """Why the log cannot be written, in words."""
+_READ_ONLY_DISK = QT_TRANSLATE_NOOP("InputError", "it is on a read-only disk or file system")
+
+
+def _why_read_only(folder: Path, path: Path, error: BaseException | None = None) -> str | Text:
+    """Why the log cannot be written, in words (SQLite's own, if nothing else explains it)."""
     try:
         if os.statvfs(folder).f_flag & os.ST_RDONLY:
-            return "it is on a read-only disk or file system"
+            return Text(_READ_ONLY_DISK)
     except (AttributeError, OSError):
         pass
     if not os.access(folder, os.W_OK):
-        return (
-            f"its folder {folder} does not let this user create files, "
-            "and the log needs its -wal and -shm journal files beside it"
+        return Text(
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "its folder {folder} does not let this user create files, "
+                "and the log needs its -wal and -shm journal files beside it",
+            ),
+            folder=folder,
         )
     if path.exists() and not os.access(path, os.W_OK):
-        return "the file does not let this user write to it"
-    return _sqlite_words(error) if error is not None else "it cannot be written"
+        return Text(QT_TRANSLATE_NOOP("InputError", "the file does not let this user write to it"))
+    if error is not None:
+        return _sqlite_words(error)
+    return Text(QT_TRANSLATE_NOOP("InputError", "it cannot be written"))
 
 
 def _check_writable(folder: Path, path: Path) -> None:
@@ -1424,10 +1595,13 @@ def _check_writable(folder: Path, path: Path) -> None:
         folder.mkdir(parents=True, exist_ok=True)
     except OSError as error:
         if error.errno == errno.EROFS:
-            why = "it is on a read-only disk or file system"
-            raise LogReadOnlyError.at_open(path, why) from None
+            raise LogReadOnlyError.at_open(path, Text(_READ_ONLY_DISK)) from None
         if error.errno in (errno.EACCES, errno.EPERM):
-            why = f"its folder {folder} cannot be created ({error.strerror})"
+            why = Text(
+                QT_TRANSLATE_NOOP("InputError", "its folder {folder} cannot be created ({why})"),
+                folder=folder,
+                why=error.strerror,
+            )
             raise LogReadOnlyError.at_open(path, why) from None
         raise
     if os.name != "posix":
@@ -1495,13 +1669,18 @@ def _check_ours(connection: sqlite3.Connection, path: Path) -> None:
     (version,) = connection.execute("PRAGMA user_version").fetchone()
     if version == 0 and tables:
         raise ForeignDatabaseError(
-            f"the file {path} is an SQLite database but not a compass log (it has the "
-            f"tables {', '.join(sorted(tables)[:5])}); move it out of {path.parent} or start "
-            "with --data-dir on another folder",
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "the file {path} is an SQLite database but not a compass log (it has the "
+                "tables {tables}); move it out of {folder} or start with --data-dir on another "
+                "folder",
+            ),
             path=path,
-            reason="the file is another program's database",
+            reason=Text(QT_TRANSLATE_NOOP("InputError", "the file is another program's database")),
             code="",
             action="read",
+            tables=", ".join(sorted(tables)[:5]),
+            folder=path.parent,
         )
 
 
@@ -1519,10 +1698,15 @@ def _set_aside(path: Path, damage: _Damaged) -> RecoveryReport:
                 damage.connection.close()
     except OSError as error:
         raise LogDamagedError(
-            f"the compass log {path} is damaged ({damage.reason}) and could not be set aside "
-            f"({error.strerror}); move it and its -wal and -shm out of {path.parent}, then start again",
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "the compass log {path} is damaged ({reason}) and could not be set aside "
+                "({why}); move it and its -wal and -shm out of {folder}, then start again",
+            ),
             path=path,
             reason=damage.reason,
             code="SQLITE_CORRUPT",
             action="read",
+            why=error.strerror,
+            folder=path.parent,
         ) from None

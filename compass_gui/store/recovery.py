@@ -17,6 +17,9 @@ import struct
 from dataclasses import dataclass
 from pathlib import Path
 
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP, format_text, translate
+from compass_gui.store.messages import Text
+
 __all__ = ["RecoveryReport", "damaged_name", "quick_check", "set_aside", "wal_problem"]
 
 _SIDE_FILES = ("-wal", "-shm")
@@ -29,7 +32,7 @@ class RecoveryReport:
     """What was done with a damaged log: why, and where its files went."""
 
     original: Path  # the log's path, where the fresh log now is
-    reason: str  # in words, e.g. "database disk image is malformed"
+    reason: str | Text  # in words, e.g. "database disk image is malformed" (SQLite's) or ours
     set_aside: tuple[Path, ...]  # the damaged database first, then its -wal and -shm
     when: dt.datetime
 
@@ -39,16 +42,44 @@ class RecoveryReport:
         return self.set_aside[0]
 
     def describe(self) -> str:
+        """What happened, in the language installed."""
         extra = [p.name for p in self.set_aside[1:]]
-        beside = f" (with {' and '.join(extra)})" if extra else ""
-        return (
-            f"The compass log {self.original} was damaged ({self.reason}). "
-            f"It was set aside as {self.damaged.name}{beside} in {self.damaged.parent}, "
-            "nothing was deleted, and a new, empty compass log was started."
+        values = {
+            "original": self.original,
+            "reason": self.reason.translated() if isinstance(self.reason, Text) else self.reason,
+            "damaged": self.damaged.name,
+            "folder": self.damaged.parent,
+        }
+        if not extra:
+            return format_text(
+                translate(
+                    "Recovery",
+                    "The compass log {original} was damaged ({reason}). It was set aside as "
+                    "{damaged} in {folder}, nothing was deleted, and a new, empty compass log "
+                    "was started.",
+                ),
+                **values,
+            )
+        journals = (
+            format_text(
+                translate("Recovery", "{first} and {second}"), first=extra[0], second=extra[1]
+            )
+            if len(extra) == 2
+            else extra[0]
+        )
+        return format_text(
+            translate(
+                "Recovery",
+                "The compass log {original} was damaged ({reason}). It was set aside as "
+                "{damaged} (with {journals}) in {folder}, nothing was deleted, and a new, empty "
+                "compass log was started.",
+            ),
+            journals=journals,
+            **values,
         )
 
 
-def wal_problem(database: Path) -> str:
+def wal_problem(database: Path) -> str | Text:
     """Why the log's ``-wal`` journal cannot be read ('' if it can, or there is none).
 
     Called before SQLite opens the log: SQLite treats a journal with a bad
@@ -61,15 +92,22 @@ def wal_problem(database: Path) -> str:
     except FileNotFoundError:
         return ""
     except OSError as error:
-        return f"its journal {wal.name} cannot be read ({error.strerror})"
+        return Text(
+            QT_TRANSLATE_NOOP("InputError", "its journal {name} cannot be read ({why})"),
+            name=wal.name,
+            why=error.strerror,
+        )
     if len(header) < 32:
         return ""  # cut short while being started: nothing was committed in it
     magic, version = struct.unpack(">II", header[:8])
     if magic not in _WAL_MAGIC or version != _WAL_VERSION:
-        return f"its journal {wal.name} is not an SQLite journal"
+        return Text(
+            QT_TRANSLATE_NOOP("InputError", "its journal {name} is not an SQLite journal"),
+            name=wal.name,
+        )
     expected = struct.unpack(">II", header[24:32])
     if _wal_checksum(header[:24], big_endian=magic & 1 == 1) != expected:
-        return f"its journal {wal.name} is damaged"
+        return Text(QT_TRANSLATE_NOOP("InputError", "its journal {name} is damaged"), name=wal.name)
     return ""
 
 
@@ -103,7 +141,9 @@ def damaged_name(database: Path, when: dt.datetime) -> Path:
     raise FileExistsError(f"too many damaged logs set aside at {stamp} in {database.parent}")
 
 
-def set_aside(database: Path, reason: str, when: dt.datetime | None = None) -> RecoveryReport:
+def set_aside(
+    database: Path, reason: str | Text, when: dt.datetime | None = None
+) -> RecoveryReport:
     """Rename the damaged log and its -wal and -shm (never delete them); say so in a report.
 
     OSError if a file cannot be renamed; files already renamed stay renamed.

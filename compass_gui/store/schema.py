@@ -11,6 +11,9 @@ import json
 import sqlite3
 from collections.abc import Callable
 
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP
+from compass_gui.store.messages import Translatable
+
 MIGRATIONS: tuple[str, ...] = (
     # 1: the first compass log
     """
@@ -133,8 +136,11 @@ MIGRATIONS: tuple[str, ...] = (
 SCHEMA_VERSION = len(MIGRATIONS)
 
 
-class SchemaTooNewError(RuntimeError):
+class SchemaTooNewError(Translatable, RuntimeError):
     """The log was written by a newer compass-gui."""
+
+    def __init__(self, template: str, /, **values: object) -> None:
+        super().__init__(self._words(template, values))
 
 
 def migrate(connection: sqlite3.Connection) -> int:
@@ -142,8 +148,13 @@ def migrate(connection: sqlite3.Connection) -> int:
     (version,) = connection.execute("PRAGMA user_version").fetchone()
     if version > SCHEMA_VERSION:
         raise SchemaTooNewError(
-            f"this compass log was written by a newer compass-gui (schema {version}, "
-            f"this program knows {SCHEMA_VERSION}); update the program to open it"
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "this compass log was written by a newer compass-gui (schema {version}, "
+                "this program knows {known}); update the program to open it",
+            ),
+            version=version,
+            known=SCHEMA_VERSION,
         )
     for number in range(version + 1, SCHEMA_VERSION + 1):
         # the migration, its data and its version go together or not at all

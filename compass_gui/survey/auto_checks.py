@@ -22,7 +22,8 @@ from dataclasses import dataclass
 from typing import Any
 
 from compass_gui.core.angles import wrap180
-from compass_gui.core.errors import CompassError, InputError
+from compass_gui.core.errors import CompassError, InputError, error_text
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP, format_text, translate
 from compass_gui.core.position import Position, parse_position
 from compass_gui.core.records import CompassCheck
 from compass_gui.survey.entries import (
@@ -72,7 +73,10 @@ def check_from_entry(
     not solved or the check is impossible.
     """
     if not read.ok or read.compass_deg is None or read.deviation_deg is None:
-        raise InputError(read.field or "entry", read.problem or "the deviation is missing")
+        raise InputError(
+            read.field or "entry",
+            read.problem or QT_TRANSLATE_NOOP("InputError", "the deviation is missing"),
+        )
     reduction = read.reduction
     inputs: dict[str, Any] = {"typed": dict(entry.texts)}
     if reduction is not None:
@@ -172,7 +176,7 @@ class AutoChecks:
         self._variation = variation
         self._fixes: deque[_Fix] = deque()
         self._last_check_s: float | None = None
-        self.status = "waiting for the feed's headings"
+        self.status = translate("AutoChecks", "waiting for the feed's headings")
 
     def reset(self) -> None:
         """Forget the run of fixes (the feed went stale, or the box was ticked anew)."""
@@ -205,8 +209,11 @@ class AutoChecks:
         """Take one sample of the feed; a check if one is due and the heading steady, else None."""
         if true_deg is None or compass_deg is None:
             self.reset()
-            missing = "true (HDT/THS)" if true_deg is None else "magnetic (HDG/HDM)"
-            self.status = f"no fresh {missing} heading from the feed"
+            self.status = (
+                translate("AutoChecks", "no fresh true (HDT/THS) heading from the feed")
+                if true_deg is None
+                else translate("AutoChecks", "no fresh magnetic (HDG/HDM) heading from the feed")
+            )
             return None
         if self._fixes and now_s - self._fixes[-1].at_s > _GAP_S:
             self.reset()  # a silence: the ship may have turned meanwhile
@@ -217,21 +224,35 @@ class AutoChecks:
         if not self.steady():
             covered = self._fixes[-1].at_s - self._fixes[0].at_s if self._fixes else 0.0
             if covered < self.window_s and self._steady_so_far():
-                self.status = (
-                    f"heading steady for {covered:.0f} s; a check after {self.window_s:.0f} s"
+                self.status = format_text(
+                    translate(
+                        "AutoChecks",
+                        "heading steady for {covered:.0f} s; a check after {window:.0f} s",
+                    ),
+                    covered=covered,
+                    window=self.window_s,
                 )
             else:
-                self.status = (
-                    f"waiting for a steady heading (turning more than {self.turn_deg:g}° a minute)"
+                self.status = format_text(
+                    translate(
+                        "AutoChecks",
+                        "waiting for a steady heading (turning more than {turn:g}° a minute)",
+                    ),
+                    turn=self.turn_deg,
                 )
                 self._drop_until_steady()
             return None
         wait = self.seconds_to_next(now_s)
         if wait > 0.0:
-            self.status = f"heading steady; next check in {wait / 60.0:.0f} min"
+            self.status = format_text(
+                translate("AutoChecks", "heading steady; next check in {minutes:.0f} min"),
+                minutes=wait / 60.0,
+            )
             return None
         if position is None:
-            self.status = "no fresh position from the feed: the variation is not known"
+            self.status = translate(
+                "AutoChecks", "no fresh position from the feed: the variation is not known"
+            )
             return None
         try:
             variation = self._variation(position, utc)
@@ -252,11 +273,16 @@ class AutoChecks:
                 automatic=True,
             )
         except (CompassError, ValueError) as error:
-            self.status = f"no check: {error}"
+            self.status = translate("AutoChecks", "no check: {error}").format(
+                error=error_text(error)
+            )
             self._last_check_s = now_s  # not tried again every second
             return None
         self._last_check_s = now_s
-        self.status = f"check recorded; next in {self.interval_s / 60.0:.0f} min"
+        self.status = format_text(
+            translate("AutoChecks", "check recorded; next in {minutes:.0f} min"),
+            minutes=self.interval_s / 60.0,
+        )
         return check
 
     def _steady_so_far(self) -> bool:

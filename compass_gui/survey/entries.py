@@ -27,7 +27,8 @@ from compass_gui.core.angles import (
     parse_heading,
     parse_signed_angle,
 )
-from compass_gui.core.errors import InputError
+from compass_gui.core.errors import InputError, error_text, message_of
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP, format_text, translate
 from compass_gui.core.position import POSITION_EXAMPLE, Position, parse_position, parse_utc
 from compass_gui.core.reductions import (
     Reduction,
@@ -63,13 +64,14 @@ __all__ = [
 PLAUSIBLE_MISS_DEG = 5.0
 _MAX_READING = 1e7  # as the documents' readers allow
 
+# What each source and field is called (English; shown with translate("Entries", text)).
 SOURCE_LABELS = {
-    "direct": "deviation typed directly",
-    "transit": "leading line (transit)",
-    "object": "distant object",
-    "gyro": "gyrocompass",
-    "gnss": "GNSS true heading",
-    "celestial": "celestial bearing (sun, star)",
+    "direct": QT_TRANSLATE_NOOP("Entries", "deviation typed directly"),
+    "transit": QT_TRANSLATE_NOOP("Entries", "leading line (transit)"),
+    "object": QT_TRANSLATE_NOOP("Entries", "distant object"),
+    "gyro": QT_TRANSLATE_NOOP("Entries", "gyrocompass"),
+    "gnss": QT_TRANSLATE_NOOP("Entries", "GNSS true heading"),
+    "celestial": QT_TRANSLATE_NOOP("Entries", "celestial bearing (sun, star)"),
 }
 SOURCE_FIELDS: dict[str, tuple[str, ...]] = {
     "direct": ("deviation",),
@@ -82,18 +84,33 @@ SOURCE_FIELDS: dict[str, tuple[str, ...]] = {
 # Where and when: optional for every source (typed, they must be right), needed by "celestial".
 ENTRY_FIELDS: tuple[str, ...] = ("position", "time")
 FIELD_LABELS = {
-    "compass": "compass heading",
-    "deviation": "deviation",
-    "true_bearing": "true bearing (chart)",
-    "variation": "variation",
-    "compass_bearing": "compass bearing",
-    "gyro_heading": "gyro heading",
-    "gyro_error": "gyro error",
-    "true_heading": "true heading",
-    "readings": "deflector readings",
-    "body": "body",
-    "time": "time (UTC)",
-    "position": "position",
+    "compass": QT_TRANSLATE_NOOP("Entries", "compass heading"),
+    "deviation": QT_TRANSLATE_NOOP("Entries", "deviation"),
+    "true_bearing": QT_TRANSLATE_NOOP("Entries", "true bearing (chart)"),
+    "variation": QT_TRANSLATE_NOOP("Entries", "variation"),
+    "compass_bearing": QT_TRANSLATE_NOOP("Entries", "compass bearing"),
+    "gyro_heading": QT_TRANSLATE_NOOP("Entries", "gyro heading"),
+    "gyro_error": QT_TRANSLATE_NOOP("Entries", "gyro error"),
+    "true_heading": QT_TRANSLATE_NOOP("Entries", "true heading"),
+    "readings": QT_TRANSLATE_NOOP("Entries", "deflector readings"),
+    "body": QT_TRANSLATE_NOOP("Entries", "body"),
+    "time": QT_TRANSLATE_NOOP("Entries", "time (UTC)"),
+    "position": QT_TRANSLATE_NOOP("Entries", "position"),
+}
+# The same, as the field an error names (translated where the error is shown).
+_FIELD_NAMES = {
+    "compass": QT_TRANSLATE_NOOP("InputField", "Compass heading"),
+    "deviation": QT_TRANSLATE_NOOP("InputField", "Deviation"),
+    "true_bearing": QT_TRANSLATE_NOOP("InputField", "True bearing (chart)"),
+    "variation": QT_TRANSLATE_NOOP("InputField", "Variation"),
+    "compass_bearing": QT_TRANSLATE_NOOP("InputField", "Compass bearing"),
+    "gyro_heading": QT_TRANSLATE_NOOP("InputField", "Gyro heading"),
+    "gyro_error": QT_TRANSLATE_NOOP("InputField", "Gyro error"),
+    "true_heading": QT_TRANSLATE_NOOP("InputField", "True heading"),
+    "readings": QT_TRANSLATE_NOOP("InputField", "Deflector readings"),
+    "body": QT_TRANSLATE_NOOP("InputField", "Body"),
+    "time": QT_TRANSLATE_NOOP("InputField", "Time (UTC)"),
+    "position": QT_TRANSLATE_NOOP("InputField", "Position"),
 }
 _SIGNED = {"deviation", "variation"}
 # What stays the same from one observation to the next (through a swing, and from one
@@ -135,23 +152,46 @@ class Readings:
         return math.sqrt(sum((v - m) ** 2 for v in self.values) / (len(self.values) - 1))
 
 
-def parse_readings(text: str, name: str = "deflector readings") -> Readings:
+def parse_readings(
+    text: str, name: str = QT_TRANSLATE_NOOP("InputField", "deflector readings")
+) -> Readings:
     """Readings separated by spaces or semicolons: ``41.2 41.5 41.3`` (a decimal comma is fine)."""
     parts = [p for p in re.split(r"[;\s]+", text.strip()) if p]
     if not parts:
-        raise InputError(name, "give at least one reading, like 41.2 (several: 41.2 41.5 41.3)")
+        raise InputError(
+            name,
+            QT_TRANSLATE_NOOP(
+                "InputError", "give at least one reading, like 41.2 (several: 41.2 41.5 41.3)"
+            ),
+        )
     values = []
     for part in parts:
         try:
             value = float(part.replace(",", "."))
         except ValueError:
             raise InputError(
-                name, f"cannot read {part!r}; write readings like 41.2 41.5 41.3"
+                name,
+                QT_TRANSLATE_NOOP(
+                    "InputError", "cannot read {text!r}; write readings like 41.2 41.5 41.3"
+                ),
+                text=part,
             ) from None
         if not math.isfinite(value) or value <= 0.0:
-            raise InputError(name, f"a deflector reading must be a positive number, got {part!r}")
+            raise InputError(
+                name,
+                QT_TRANSLATE_NOOP(
+                    "InputError", "a deflector reading must be a positive number, got {text!r}"
+                ),
+                text=part,
+            )
         if value > _MAX_READING:
-            raise InputError(name, f"{part} is no deflector reading (they lie far below 10⁷)")
+            raise InputError(
+                name,
+                QT_TRANSLATE_NOOP(
+                    "InputError", "{text} is no deflector reading (they lie far below 10⁷)"
+                ),
+                text=part,
+            )
         values.append(value)
     return Readings(tuple(values))
 
@@ -216,11 +256,14 @@ def body_key(text: str) -> str:
     from compass_gui.core.celestial import resolve_body
 
     if not text.strip():
-        raise InputError("Body", "is missing; choose the sun, Polaris or a star")
+        raise InputError(
+            _FIELD_NAMES["body"],
+            QT_TRANSLATE_NOOP("InputError", "is missing; choose the sun, Polaris or a star"),
+        )
     try:
         return resolve_body(text)
     except InputError as error:
-        raise InputError("Body", error.message) from None
+        raise error.with_field(_FIELD_NAMES["body"]) from None
 
 
 def body_label(body: str) -> str:
@@ -228,7 +271,9 @@ def body_label(body: str) -> str:
     return body[:1].upper() + body[1:]
 
 
-def parse_entry_time(text: str, now_utc: dt.datetime, label: str = "Time (UTC)") -> dt.datetime:
+def parse_entry_time(
+    text: str, now_utc: dt.datetime, label: str = _FIELD_NAMES["time"]
+) -> dt.datetime:
     """A time as typed: a clock time alone (today's UTC date) or with its date; UTC unless zoned.
 
     A clock time alone that would lie more than an hour ahead of ``now_utc`` is
@@ -240,14 +285,23 @@ def parse_entry_time(text: str, now_utc: dt.datetime, label: str = "Time (UTC)")
         try:
             return parse_utc(cleaned, label, assume_utc=True)
         except InputError as error:
-            raise InputError(label, f"{error.message}; or the time alone, like 14:05") from None
+            raise InputError(
+                label,
+                QT_TRANSLATE_NOOP("InputError", "{message}; or the time alone, like 14:05"),
+                message=message_of(error),
+            ) from None
     zone = match.group("zone") or "Z"
     day = now_utc.astimezone(dt.UTC).date()
     try:
         when = parse_utc(f"{day.isoformat()} {match.group('time')}{zone}", label, assume_utc=True)
     except InputError:  # said of what was typed, not of the date put before it
         raise InputError(
-            label, f"{cleaned!r} is not a time of day; write it like {TIME_ONLY_EXAMPLE}"
+            label,
+            QT_TRANSLATE_NOOP(
+                "InputError", "{text!r} is not a time of day; write it like {example}"
+            ),
+            text=cleaned,
+            example=TIME_ONLY_EXAMPLE,
         ) from None
     if when - now_utc > dt.timedelta(hours=1):
         when -= dt.timedelta(days=1)
@@ -255,7 +309,7 @@ def parse_entry_time(text: str, now_utc: dt.datetime, label: str = "Time (UTC)")
 
 
 def _value(entry: ObservationEntry, name: str) -> float:
-    label = FIELD_LABELS[name].capitalize()
+    label = _FIELD_NAMES[name]
     text = entry.text(name)
     if not text:
         example = (
@@ -265,7 +319,11 @@ def _value(entry: ObservationEntry, name: str) -> float:
             if name in _SIGNED
             else "045"
         )
-        raise InputError(label, f"is missing; write it like {example}")
+        raise InputError(
+            label,
+            QT_TRANSLATE_NOOP("InputError", "is missing; write it like {example}"),
+            example=example,
+        )
     if name == "gyro_error":
         return parse_gyro_error(text, label)
     if name in _SIGNED:
@@ -280,10 +338,10 @@ def _where_and_when(
     position = None
     if entry.text("position"):
         try:
-            position = parse_position(entry.text("position"), "Position")
+            position = parse_position(entry.text("position"), _FIELD_NAMES["position"])
         except InputError as error:
             field_name = error.field if error.field.startswith("Position") else "Position"
-            raise InputError(field_name, error.message) from None
+            raise error.with_field(field_name) from None
     observed = None
     if entry.text("time"):
         observed = parse_entry_time(entry.text("time"), now_utc)
@@ -310,7 +368,11 @@ def read_entry(
         compass = _value(entry, "compass") if need_compass or entry.text("compass") else None
         fields = SOURCE_FIELDS.get(entry.source)
         if fields is None:
-            raise InputError("source", f"unknown source {entry.source!r}")
+            raise InputError(
+                "source",
+                QT_TRANSLATE_NOOP("InputError", "unknown source {source!r}"),
+                source=entry.source,
+            )
         position, observed = _where_and_when(entry, now)
         reduction = None
         # the carried fields alone (kept from the last observation) do not make a deviation typed
@@ -324,23 +386,35 @@ def read_entry(
                 reduction = _reduce(entry.source, values, compass)
         readings = None
         if need_readings or entry.text("readings"):
-            readings = parse_readings(entry.text("readings"), FIELD_LABELS["readings"].capitalize())
+            readings = parse_readings(entry.text("readings"), _FIELD_NAMES["readings"])
     except InputError as error:
-        return EntryCheck(problem=str(error), field=error.field)
+        return EntryCheck(problem=error_text(error), field=error.field)
     warning = ""
     if reduction is not None and predicted_deg is not None:
         miss = reduction.deviation_deg - predicted_deg
         if abs(miss) > PLAUSIBLE_MISS_DEG:
-            warning = (
-                f"check this reading: {reduction.deviation_deg:+.1f}° is {abs(miss):.1f}° away from the "
-                f"{predicted_deg:+.1f}° expected here"
+            warning = format_text(
+                translate(
+                    "Entries",
+                    "check this reading: {deviation:+.1f}° is {miss:.1f}° away from the "
+                    "{predicted:+.1f}° expected here",
+                ),
+                deviation=reduction.deviation_deg,
+                miss=abs(miss),
+                predicted=predicted_deg,
             )
     if (
         readings is not None
         and readings.spread is not None
         and readings.spread > 0.02 * readings.mean
     ):
-        spread_warning = f"the readings scatter by {readings.spread:.2f} ({100 * readings.spread / readings.mean:.1f} %); read again"
+        spread_warning = format_text(
+            translate(
+                "Entries", "the readings scatter by {spread:.2f} ({percent:.1f} %); read again"
+            ),
+            spread=readings.spread,
+            percent=100 * readings.spread / readings.mean,
+        )
         warning = f"{warning}; {spread_warning}" if warning else spread_warning
     if azimuth is not None and azimuth.warnings:
         body_warnings = "; ".join(azimuth.warnings)
@@ -363,7 +437,10 @@ def _reduce(source: str, values: dict[str, float], compass: float | None) -> Red
         reduce = from_transit if source == "transit" else from_distant_object
         return reduce(values["true_bearing"], values["variation"], values["compass_bearing"])
     if compass is None:
-        raise InputError("Compass heading", "is needed to reduce this observation")
+        raise InputError(
+            _FIELD_NAMES["compass"],
+            QT_TRANSLATE_NOOP("InputError", "is needed to reduce this observation"),
+        )
     if source == "gyro":
         return from_gyro(values["gyro_heading"], values["gyro_error"], values["variation"], compass)
     return from_gnss(values["true_heading"], values["variation"], compass)
@@ -378,8 +455,12 @@ def _celestial(
     body = body_key(entry.text("body"))
     if position is None:
         raise InputError(
-            "Position",
-            f"is needed for a celestial bearing (the azimuth depends on it); write it like {POSITION_EXAMPLE}",
+            _FIELD_NAMES["position"],
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "is needed for a celestial bearing (the azimuth depends on it); write it like {example}",
+            ),
+            example=POSITION_EXAMPLE,
         )
     try:
         # first the body alone: one below the horizon is said before anything else is asked
@@ -388,7 +469,7 @@ def _celestial(
         variation = _value(entry, "variation")
         error_deg, deviation = compass_error(azimuth, bearing, variation)
     except InputError as error:  # below the horizon, beyond the almanac's years, no compass's δ
-        raise InputError((error.field or "body").capitalize(), error.message) from None
+        raise error.with_field((error.field or "body").capitalize()) from None
     formula = (
         f"true azimuth {format_heading(azimuth.azimuth_deg)} ({body_label(body)}, altitude "
         f"{azimuth.altitude_deg:.1f}°), compass bearing {format_heading(bearing)}, compass error "
@@ -409,6 +490,10 @@ def azimuth_notes(azimuth: BodyAzimuth) -> str:
     """The amplitude beside the time azimuth at rising or setting, and how exact the time must be."""
     parts = []
     if azimuth.amplitude_deg is not None:
-        parts.append(f"amplitude {format_heading(azimuth.amplitude_deg)}")
+        parts.append(
+            translate("Entries", "amplitude {amplitude}").format(
+                amplitude=format_heading(azimuth.amplitude_deg)
+            )
+        )
     parts.append(azimuth.timing_note)
     return "; ".join(parts)

@@ -16,7 +16,8 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, ClassVar, TypeVar
 
 from compass_gui.core.card_check import check_card
-from compass_gui.core.errors import CompassError, InputError
+from compass_gui.core.errors import CompassError, InputError, error_text
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP, format_text, translate
 from compass_gui.core.position import Position, parse_position
 from compass_gui.core.records import (
     Card,
@@ -33,6 +34,7 @@ from compass_gui.core.settings import OBSERVER, VALIDITY_DAYS
 from compass_gui.core.swing import Observation
 from compass_gui.store import StoreError
 from compass_gui.store.log import CompassLog
+from compass_gui.store.messages import Translatable
 from compass_gui.survey.entries import (
     CARRIED_FIELDS,
     SOURCE_LABELS,
@@ -62,12 +64,28 @@ T = TypeVar("T")
 # The card's conditions as typed (state["fields"]): name → (label, example, lowest, highest).
 # The text fields have no range; H, Z and dip are numbers.
 CONDITION_FIELDS: dict[str, tuple[str, str, float | None, float | None]] = {
-    "position": ("Position", "54°22'N 018°40'E, Gdańsk Bay", None, None),
-    "field_h": ("H (µT)", "18.5", 0.0, 100.0),
-    "field_z": ("Z (µT)", "47.2", -100.0, 100.0),
-    "dip": ("Dip (°)", "68.5", -90.0, 90.0),
-    "circuits": ("Circuits", "degaussing off, all electrical circuits on", None, None),
-    "remarks": ("Remarks", "cranes stowed, no deck cargo, upright", None, None),
+    # (The labels are field names, marked for translation in the context "InputField".)
+    "position": (
+        QT_TRANSLATE_NOOP("InputField", "Position"),
+        "54°22'N 018°40'E, Gdańsk Bay",
+        None,
+        None,
+    ),
+    "field_h": (QT_TRANSLATE_NOOP("InputField", "H (µT)"), "18.5", 0.0, 100.0),
+    "field_z": (QT_TRANSLATE_NOOP("InputField", "Z (µT)"), "47.2", -100.0, 100.0),
+    "dip": (QT_TRANSLATE_NOOP("InputField", "Dip (°)"), "68.5", -90.0, 90.0),
+    "circuits": (
+        QT_TRANSLATE_NOOP("InputField", "Circuits"),
+        "degaussing off, all electrical circuits on",
+        None,
+        None,
+    ),
+    "remarks": (
+        QT_TRANSLATE_NOOP("InputField", "Remarks"),
+        "cranes stowed, no deck cargo, upright",
+        None,
+        None,
+    ),
 }
 
 
@@ -81,12 +99,23 @@ def _condition_number(text: str, name: str) -> float | None:
         value = float(cleaned)
     except ValueError:
         raise InputError(
-            label, f"cannot read {text.strip()!r}; write a number like {example}"
+            label,
+            QT_TRANSLATE_NOOP("InputError", "cannot read {text!r}; write a number like {example}"),
+            text=text.strip(),
+            example=example,
         ) from None
     assert low is not None and high is not None
     if not (math.isfinite(value) and low <= value <= high) or (name == "field_h" and value == 0.0):
         raise InputError(
-            label, f"{value:g} is not between {low:g} and {high:g}; write a number like {example}"
+            label,
+            QT_TRANSLATE_NOOP(
+                "InputError",
+                "{value:g} is not between {low:g} and {high:g}; write a number like {example}",
+            ),
+            value=value,
+            low=low,
+            high=high,
+            example=example,
         )
     return value
 
@@ -135,12 +164,18 @@ class VariationAdvice:
         return f"{abs(value):.1f}{'E' if value > 0 else 'W' if value < 0 else ''}"
 
     def describe(self) -> str:
-        """``6.2° E from WMM-2025 ± 0.4°; the chart's value overrides it``."""
+        """``6.2° E from WMM-2025 ± 0.4°; the chart's value overrides it``, in the language installed."""
         value = round(self.variation_deg, 1) + 0.0
         side = " E" if value > 0 else " W" if value < 0 else ""
-        return (
-            f"{abs(value):.1f}°{side} from {self.model} ± {self.sigma_deg:.1f}°; "
-            "the chart's value overrides it"
+        return format_text(
+            translate(
+                "Flow",
+                "{variation:.1f}°{side} from {model} ± {sigma:.1f}°; the chart's value overrides it",
+            ),
+            variation=abs(value),
+            side=side,
+            model=self.model,
+            sigma=self.sigma_deg,
         )
 
 
@@ -187,7 +222,7 @@ class FieldHere:
     def describe(self) -> str:
         """``H here 17 565 nT (WMM-2025)``."""
         grouped = f"{round(self.h_nt):,}".replace(",", "\u2009")
-        return f"H here {grouped} nT ({self.model})"
+        return translate("Flow", "H here {h} nT ({model})").format(h=grouped, model=self.model)
 
 
 def position_in(text: str) -> Position | None:
@@ -204,8 +239,15 @@ def position_in(text: str) -> Position | None:
     return None
 
 
-class FlowError(RuntimeError):
-    """The procedure cannot start or go on (a message for the user)."""
+class FlowError(Translatable, RuntimeError):
+    """The procedure cannot start or go on (a message for the user).
+
+    ``FlowError(template, **values)``, the template marked
+    ``QT_TRANSLATE_NOOP("InputError", ...)`` (or a text already in the user's language).
+    """
+
+    def __init__(self, template: str, /, **values: object) -> None:
+        super().__init__(self._words(template, values))
 
 
 def usable_card(log: CompassLog, compass_id: int) -> tuple[Card | None, str]:
@@ -216,7 +258,7 @@ def usable_card(log: CompassLog, compass_id: int) -> tuple[Card | None, str]:
     try:
         check_card(card, f"the card in force (of {card.issued.isoformat()})")
     except CompassError as error:
-        return None, str(error)
+        return None, error_text(error)
     return card, ""
 
 
@@ -329,7 +371,7 @@ class SurveyFlow:
     ) -> SurveyFlow:
         survey = log.survey(survey_id)
         if survey.kind != cls.KIND or survey.status != "open":
-            raise FlowError("this survey cannot be resumed here")
+            raise FlowError(QT_TRANSLATE_NOOP("InputError", "this survey cannot be resumed here"))
         return cls(log, survey, now=now)
 
     def abandon(self) -> None:
@@ -479,7 +521,7 @@ class SurveyFlow:
                 observer=fields.get("observer"),
             )
         except StoreError as error:
-            self.unsaved = str(error)
+            self.unsaved = error_text(error)
         else:
             self.unsaved = ""
 
@@ -589,18 +631,24 @@ class SurveyFlow:
         finally:
             self._written()
 
-    def observer_problem(self, who: str = "Observer") -> str:
-        """'' if the observer's name is given (it goes on the card)."""
-        return (
-            "" if self.field("observer").strip() else f"{who}: give the name (it goes on the card)"
+    def observer_problem(self, who: str = QT_TRANSLATE_NOOP("InputField", "Observer")) -> str:
+        """'' if the observer's name is given (it goes on the card); ``who`` is marked in "InputField"."""
+        if self.field("observer").strip():
+            return ""
+        return translate("Flow", "{field}: give the name (it goes on the card)").format(
+            field=translate("InputField", who)
         )
 
     def check_shore_entry(self) -> EntryCheck:
         """The shore reading(s) being typed (field ``shore_entry``)."""
         try:
-            return EntryCheck(readings=parse_readings(self.field("shore_entry"), "Shore readings"))
+            return EntryCheck(
+                readings=parse_readings(
+                    self.field("shore_entry"), QT_TRANSLATE_NOOP("InputField", "Shore readings")
+                )
+            )
         except InputError as error:
-            return EntryCheck(problem=str(error), field=error.field)
+            return EntryCheck(problem=error_text(error), field=error.field)
 
     def add_shore(self) -> None:
         """Record the typed shore reading(s) now."""
@@ -643,7 +691,9 @@ class SurveyFlow:
         try:
             self.log.backup()  # a finished survey is worth a rolling backup
         except StoreError as error:
-            self.unsaved = f"the card is stored, but no backup could be made: {error}"
+            self.unsaved = translate(
+                "Flow", "the card is stored, but no backup could be made: {error}"
+            ).format(error=error_text(error))
         return stored
 
     def new_card(self) -> Card:
@@ -664,5 +714,5 @@ class SurveyFlow:
             try:
                 _condition_number(str(fields.get(name, "")), name)
             except InputError as error:
-                return str(error)
+                return error_text(error)
         return ""

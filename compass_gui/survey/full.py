@@ -25,9 +25,10 @@ from compass_gui.core.correctors import (
     airy_correction,
     estimate_after_observation,
 )
-from compass_gui.core.errors import CompassError, InputError
+from compass_gui.core.errors import CompassError, InputError, error_text
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP, format_text, translate
 from compass_gui.core.model import DeviationModel
-from compass_gui.core.procedures import AIRY_SEQUENCE, CHECKLIST, AiryStep
+from compass_gui.core.procedures import AIRY_SEQUENCE, CHECKLIST, AiryStep, checklist_text
 from compass_gui.core.records import Card, Correctors, LogObservation, MagnetSet
 from compass_gui.core.settings import RESIDUAL_TOLERANCE_DEG
 from compass_gui.core.swing import Observation, Residual, SwingFit, fit_swing
@@ -196,14 +197,27 @@ class FullCompensationFlow(SurveyFlow):
         ):
             magnetic = wrap360(check.compass_deg + check.deviation_deg)
             miss = abs(angle_difference(magnetic, step.magnetic_deg))
-            where = f"these readings put the ship on magnetic {magnetic:05.1f}°, not {step.magnetic_deg:03.0f}°"
+            where = format_text(
+                translate(
+                    "Flow",
+                    "these readings put the ship on magnetic {magnetic:05.1f}°, not {step:03.0f}°",
+                ),
+                magnetic=magnetic,
+                step=step.magnetic_deg,
+            )
             if miss > _OFF_STEP_REFUSED_DEG:
                 # far off the step's heading the corrector would be set by the wrong amount
-                return replace(
-                    check,
-                    problem=f"Compass heading: {where}; steady the ship on magnetic {step.magnetic_deg:03.0f}° ({step.name})",
-                    field="Compass heading",
+                problem = format_text(
+                    translate(
+                        "Flow",
+                        "{field}: {where}; steady the ship on magnetic {step:03.0f}° ({name})",
+                    ),
+                    field=translate("InputField", "Compass heading"),
+                    where=where,
+                    step=step.magnetic_deg,
+                    name=step.name,
                 )
+                return replace(check, problem=problem, field="Compass heading")
             if miss > _OFF_STEP_WARNED_DEG:
                 check = replace(
                     check, warning=f"{check.warning}; {where}" if check.warning else where
@@ -214,7 +228,12 @@ class FullCompensationFlow(SurveyFlow):
         """Record the deviation observed on the current step; returns what to do with the corrector."""
         step = self.airy_step()
         if step is None or self.pending_instruction() is not None:
-            raise InputError("airy", "record the corrector's position for this step first")
+            raise InputError(
+                "airy",
+                QT_TRANSLATE_NOOP(
+                    "InputError", "record the corrector's position for this step first"
+                ),
+            )
         check = self.check_airy_entry()
         if not check.ok:
             raise InputError("airy", check.problem)
@@ -244,7 +263,9 @@ class FullCompensationFlow(SurveyFlow):
         """The corrector was set as asked (or could not be); keep its position, go to the next step."""
         done = self.airy_done
         if not done or done[-1].confirmed:
-            raise InputError("airy", "observe the deviation on this step first")
+            raise InputError(
+                "airy", QT_TRANSLATE_NOOP("InputError", "observe the deviation on this step first")
+            )
         record = done[-1]
         coefficient = AIRY_SEQUENCE[record.step].coefficient
         if not adjusted:
@@ -283,7 +304,9 @@ class FullCompensationFlow(SurveyFlow):
     def skip_airy(self) -> None:
         """The correctors are left as they are; go straight to the residual swing."""
         if self.pending_instruction() is not None:
-            raise InputError("airy", "finish the step under way first")
+            raise InputError(
+                "airy", QT_TRANSLATE_NOOP("InputError", "finish the step under way first")
+            )
         self.state["airy_skipped"] = True
         self.save()
 
@@ -336,19 +359,31 @@ class FullCompensationFlow(SurveyFlow):
     def problem(self, page: str | None = None) -> str:
         page = page or self.page
         if page == "start":
-            return self.observer_problem("Adjuster")
+            return self.observer_problem(QT_TRANSLATE_NOOP("InputField", "Adjuster"))
         if page == "checklist":
             ticked = self.state.get("checklist", {})
-            missing = [text for key, text in CHECKLIST if not ticked.get(key)]
-            return f"Before swinging: {missing[0]}" if missing else ""
+            missing = [checklist_text(key) for key, _ in CHECKLIST if not ticked.get(key)]
+            if not missing:
+                return ""
+            return translate("Flow", "Before swinging: {item}").format(item=missing[0])
         if page == "airy":
             if self.pending_instruction() is not None:
-                return "Set the corrector as asked, record its position, then press “Corrector set — next step”"
+                return translate(
+                    "Flow",
+                    "Set the corrector as asked, record its position, then press “Corrector set — "
+                    "next step”",
+                )
             step = self.airy_step()
-            return (
-                f"Airy's sequence: observe on magnetic {step.magnetic_deg:03.0f}° ({step.name}) next, or skip the rest"
-                if step
-                else ""
+            if step is None:
+                return ""
+            return format_text(
+                translate(
+                    "Flow",
+                    "Airy's sequence: observe on magnetic {heading:03.0f}° ({name}) next, or skip "
+                    "the rest",
+                ),
+                heading=step.magnetic_deg,
+                name=step.name,
             )
         if page == "shore":
             return self.check_shore_entry().problem if self.field("shore_entry").strip() else ""
@@ -361,13 +396,19 @@ class FullCompensationFlow(SurveyFlow):
                     return check.problem
             short = RESIDUAL_HEADINGS_NEEDED - self.headings_done() - (1 if typed else 0)
             if short > 0:
-                return f"The residual swing needs deviations on {short} more heading(s) (at least eight, any headings)"
+                return translate(
+                    "Flow",
+                    "The residual swing needs deviations on %n more heading(s) (at least eight, any "
+                    "headings)",
+                    None,
+                    short,
+                )
             return ""
         if page == "fit":
             try:
                 self.fit()
             except CompassError as error:
-                return str(error)
+                return error_text(error)
         if page == "finish":
             return self.conditions_problem()
         return ""
@@ -422,24 +463,48 @@ class FullCompensationFlow(SurveyFlow):
     def new_card(self) -> Card:
         fit = self.fit()
         steps = [r for r in self.airy_done if r.confirmed]
+        # the card's note, in the language of the day it is written (free text, kept as written)
+        headings = self.headings_done()
         note = (
-            f"Residual swing on {self.headings_done()} headings, σ {fit.sigma_deg:.2f}°"
+            format_text(
+                translate("Flow", "Residual swing on {headings} headings, σ {sigma:.2f}°"),
+                headings=headings,
+                sigma=fit.sigma_deg,
+            )
             if fit.sigma_deg is not None
-            else f"Residual swing on {self.headings_done()} headings"
+            else translate("Flow", "Residual swing on {headings} headings").format(
+                headings=headings
+            )
         )
         if steps:
-            note += f"; Airy's sequence in {len(steps)} steps"
+            note += translate("Flow", "; Airy's sequence in %n steps", None, len(steps))
         if fit.suspects:
-            note += f"; {len(fit.suspects)} suspect reading(s)"
+            note += translate("Flow", "; %n suspect reading(s)", None, len(fit.suspects))
         largest, _ = fit.model.max_deviation()
         if abs(largest) > self.residual_tolerance_deg:
-            note += f"; residual deviation up to {largest:+.1f}°, beyond the tolerance"
+            note += format_text(
+                translate(
+                    "Flow", "; residual deviation up to {largest:+.1f}°, beyond the tolerance"
+                ),
+                largest=largest,
+            )
         lam = fit.lam
         if lam is None and self.card is not None and self.card.lam is not None:
             lam = self.card.lam
-            note += f"; λ {lam:.4f} carried over from the card of {self.card.issued.isoformat()} (no deflector readings)"
+            note += format_text(
+                translate(
+                    "Flow",
+                    "; λ {lam:.4f} carried over from the card of {issued} (no deflector readings)",
+                ),
+                lam=lam,
+                issued=self.card.issued.isoformat(),
+            )
         elif lam is None:
-            note += "; no λ (the deflector was not read): single-heading updates need it, determine it with the deflector"
+            note += translate(
+                "Flow",
+                "; no λ (the deflector was not read): single-heading updates need it, determine "
+                "it with the deflector",
+            )
         extra = self.field("notes").strip()
         return Card(
             compass_id=self.compass.id,

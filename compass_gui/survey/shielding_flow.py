@@ -15,7 +15,8 @@ from dataclasses import replace
 import numpy as np
 
 from compass_gui.core.deflector import expected_deviation_and_ratio, expected_ratio_curve
-from compass_gui.core.errors import CompassError, InputError
+from compass_gui.core.errors import CompassError, InputError, error_text
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP, format_text, translate
 from compass_gui.core.model import largest_difference
 from compass_gui.core.records import Card, LogObservation
 from compass_gui.core.shielding import LambdaFit, fit_lambda
@@ -42,7 +43,10 @@ class LambdaFlow(SurveyFlow):
         if damaged:
             return damaged
         if card is None:
-            return "this compass has no card yet: λ is stored on the card, so start with a full compensation"
+            return translate(
+                "Flow",
+                "this compass has no card yet: λ is stored on the card, so start with a full compensation",
+            )
         return ""
 
     # --- entering readings ---------------------------------------------------------------
@@ -81,7 +85,16 @@ class LambdaFlow(SurveyFlow):
         if check.ok and check.readings is not None and predicted_reading is not None:
             miss = check.readings.mean / predicted_reading - 1.0
             if abs(miss) > _FORCE_MISS_REL:
-                note = f"check this reading: {check.readings.mean:.1f} is {100 * abs(miss):.0f} % from the {predicted_reading:.1f} the card expects"
+                note = format_text(
+                    translate(
+                        "Flow",
+                        "check this reading: {reading:.1f} is {percent:.0f} % from the "
+                        "{expected:.1f} the card expects",
+                    ),
+                    reading=check.readings.mean,
+                    percent=100 * abs(miss),
+                    expected=predicted_reading,
+                )
                 check = replace(
                     check, warning=f"{check.warning}; {note}" if check.warning else note
                 )
@@ -112,7 +125,10 @@ class LambdaFlow(SurveyFlow):
             return (
                 ""
                 if self.shore_readings()
-                else "Shore readings: read the deflector ashore, away from iron, and enter it"
+                else translate(
+                    "Flow",
+                    "Shore readings: read the deflector ashore, away from iron, and enter it",
+                )
             )
         if page == "ship":
             entry = self.entry("ship")
@@ -123,13 +139,19 @@ class LambdaFlow(SurveyFlow):
             typed = 1 if entry.text("compass") and entry.text("readings") else 0
             missing = SHIP_HEADINGS_NEEDED - self.headings_done() - typed
             if missing > 0:
-                return f"Readings aboard on {missing} more heading(s) are needed (eight in all, spread round the compass)"
+                return translate(
+                    "Flow",
+                    "Readings aboard on %n more heading(s) are needed (eight in all, spread round "
+                    "the compass)",
+                    None,
+                    missing,
+                )
             return ""
         if page == "result":
             try:
                 self.result()
             except CompassError as error:
-                return str(error)
+                return error_text(error)
         if page == "finish":
             return self.conditions_problem()
         return ""
@@ -151,7 +173,7 @@ class LambdaFlow(SurveyFlow):
         assert self.card is not None
         shore = self.shore_readings()
         if shore is None:
-            raise InputError("shore", "no shore reading")
+            raise InputError("shore", QT_TRANSLATE_NOOP("InputError", "no shore reading"))
         observations = tuple(self.ship_observations())
         key = (observations, shore, self.card.coefficients)
         return self.derived("result", key, lambda: self._fit(list(observations), shore))
@@ -166,29 +188,54 @@ class LambdaFlow(SurveyFlow):
         left_out = len(observations) - len(observed)
         if left_out:
             notes.append(
-                f"{left_out} reading(s) without a deviation were left out: λ comes from the "
-                f"{len(observed)} with their deviations"
+                translate(
+                    "Flow",
+                    "%n reading(s) without a deviation were left out: λ comes from the "
+                    "{observed} with their deviations",
+                    None,
+                    left_out,
+                ).format(observed=len(observed))
             )
         miss, where = largest_difference(fit.coefficients, self.card.coefficients)
         if abs(miss) > _CARD_MISS_DEG:
             notes.append(
-                f"the deviations observed depart from the card by up to {abs(miss):.1f}° near "
-                f"{where:03.0f}°: the card may be out of date (λ does not depend on it; a "
-                "single-heading update or a swing will show it)"
+                format_text(
+                    translate(
+                        "Flow",
+                        "the deviations observed depart from the card by up to {miss:.1f}° near "
+                        "{heading:03.0f}°: the card may be out of date (λ does not depend on it; a "
+                        "single-heading update or a swing will show it)",
+                    ),
+                    miss=abs(miss),
+                    heading=where,
+                )
             )
         return replace(fit, warnings=tuple(notes))
 
     def new_card(self) -> Card:
         assert self.card is not None
         fit = self.result()
-        std = f" ± {fit.lambda_std:.4f}" if fit.lambda_std is not None else ""
+        std = format_text(" ± {std:.4f}", std=fit.lambda_std) if fit.lambda_std is not None else ""
         number = len(self.log.cards(self.compass.id))
-        note = (
-            f"λ determined with the deflector on {self.headings_done()} headings: {fit.lam:.4f}{std} "
-            f"(by the simplified formula {fit.lambda_mean:.4f}); coefficients of card {number} of {self.card.issued.isoformat()}."
+        # the card's note, in the language of the day it is written (free text, kept as written)
+        note = format_text(
+            translate(
+                "Flow",
+                "λ determined with the deflector on {headings} headings: {lam:.4f}{std} "
+                "(by the simplified formula {simplified:.4f}); coefficients of card {number} of "
+                "{issued}.",
+            ),
+            headings=self.headings_done(),
+            lam=fit.lam,
+            std=std,
+            simplified=fit.lambda_mean,
+            number=number,
+            issued=self.card.issued.isoformat(),
         )
         if not fit.adequate:
-            note += " λ is not known to 0.8 %: not good enough for single-heading updates."
+            note += translate(
+                "Flow", " λ is not known to 0.8 %: not good enough for single-heading updates."
+            )
         extra = self.field("notes").strip()
         return replace(
             self.card,

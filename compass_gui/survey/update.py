@@ -24,7 +24,8 @@ from compass_gui.core.angles import wrap360
 from compass_gui.core.coefficients import ExactCoefficients
 from compass_gui.core.correctors import Advice, advice
 from compass_gui.core.deflector import expected_deviation_and_ratio
-from compass_gui.core.errors import CompassError, InputError
+from compass_gui.core.errors import CompassError, InputError, error_text
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP, translate
 from compass_gui.core.model import DeviationModel
 from compass_gui.core.position import format_position, format_utc
 from compass_gui.core.records import Card, CompassCheck, LogObservation, UpdateRecord
@@ -53,6 +54,12 @@ __all__ = [
 
 # instrument errors as typed: m_δ in degrees, the others in per cent
 ERROR_FIELDS = {"m_deviation": "0.5", "m_force": "1", "m_shore": "1", "m_lambda": "1"}
+_ERROR_FIELD_NAMES = {
+    "m_deviation": QT_TRANSLATE_NOOP("InputField", "error of the deviation"),
+    "m_force": QT_TRANSLATE_NOOP("InputField", "error of the force"),
+    "m_shore": QT_TRANSLATE_NOOP("InputField", "error of the shore"),
+    "m_lambda": QT_TRANSLATE_NOOP("InputField", "error of the lambda"),
+}
 
 
 @dataclass(frozen=True)
@@ -178,9 +185,16 @@ class UpdateFlow(SurveyFlow):
         if damaged:
             return damaged
         if card is None:
-            return "this compass has no card yet: a single-heading update restores a card's B and C, so start with a full compensation"
+            return translate(
+                "Flow",
+                "this compass has no card yet: a single-heading update restores a card's B and C, "
+                "so start with a full compensation",
+            )
         if card.lam is None:
-            return "the card has no λ: determine it with the deflector first (λ from the deflector)"
+            return translate(
+                "Flow",
+                "the card has no λ: determine it with the deflector first (λ from the deflector)",
+            )
         return ""
 
     @property
@@ -241,9 +255,11 @@ class UpdateFlow(SurveyFlow):
             return self.observer_problem()
         if page == "shore":
             try:
-                parse_readings(self.field("shore_readings"), "Shore readings")
+                parse_readings(
+                    self.field("shore_readings"), QT_TRANSLATE_NOOP("InputField", "Shore readings")
+                )
             except InputError as error:
-                return str(error)
+                return error_text(error)
             return ""
         if page == "observation":
             check = self.check_observation()
@@ -252,18 +268,18 @@ class UpdateFlow(SurveyFlow):
             try:
                 self.instrument_errors()
             except InputError as error:
-                return str(error)
+                return error_text(error)
             return ""
         if page in ("result", "adjust", "check", "finish"):
             try:
                 result = self.result()
             except CompassError as error:
-                return str(error)
+                return error_text(error)
         if page == "adjust" and not result.within_tolerance:
             return (
                 ""
                 if self.field("adjusted") in ("yes", "no")
-                else "Say whether the correctors were moved"
+                else translate("Flow", "Say whether the correctors were moved")
             )
         if page == "check":
             return self.check_check().problem if self.check_typed() else ""
@@ -322,12 +338,18 @@ class UpdateFlow(SurveyFlow):
                 value = float(text)
             except ValueError:
                 raise InputError(
-                    name.replace("m_", "error of the ").replace("_", " "),
-                    f"cannot read {text!r}; write a number like {default}",
+                    _ERROR_FIELD_NAMES[name],
+                    QT_TRANSLATE_NOOP(
+                        "InputError", "cannot read {text!r}; write a number like {example}"
+                    ),
+                    text=text,
+                    example=default,
                 ) from None
             if not 0.0 <= value <= (5.0 if name == "m_deviation" else 20.0):
                 raise InputError(
-                    name.replace("m_", "error of the "), f"{value:g} is not a plausible error"
+                    _ERROR_FIELD_NAMES[name],
+                    QT_TRANSLATE_NOOP("InputError", "{value:g} is not a plausible error"),
+                    value=value,
                 )
             values[name] = value
         return InstrumentErrors(
@@ -388,7 +410,9 @@ class UpdateFlow(SurveyFlow):
         """The recorded observation the update is computed from (InputError while there is none)."""
         recorded = self.observations("update")
         if not recorded:
-            raise InputError("update", "no observation has been entered yet")
+            raise InputError(
+                "update", QT_TRANSLATE_NOOP("InputError", "no observation has been entered yet")
+            )
         observation = recorded[-1]
         shore = self.shore_readings()
         if (
@@ -397,7 +421,9 @@ class UpdateFlow(SurveyFlow):
             or observation.compass_deg is None
             or observation.deviation_deg is None
         ):
-            raise InputError("update", "the observation is incomplete")
+            raise InputError(
+                "update", QT_TRANSLATE_NOOP("InputError", "the observation is incomplete")
+            )
         return UpdateObservation(
             observation.compass_deg, observation.deviation_deg, observation.force, shore.mean
         )
@@ -547,11 +573,16 @@ class UpdateFlow(SurveyFlow):
         record = self.update_record()
         valid_until = self.valid_until(record)
         number = len(self.log.cards(self.compass.id))
-        note = f"{record.describe()} Updated on one heading from card {number} of {self.card.issued.isoformat()}"
+        # the card's note, in the language of the day it is written (free text, kept as written)
+        note = translate(
+            "Flow", "{record} Updated on one heading from card {number} of {issued}"
+        ).format(record=record.describe(), number=number, issued=self.card.issued.isoformat())
         if record.extends_validity:
-            note += "; validity extended."
+            note += translate("Flow", "; validity extended.")
         elif valid_until is not None:
-            note += f"; valid until {valid_until.isoformat()} as the card it updates."
+            note += translate("Flow", "; valid until {date} as the card it updates.").format(
+                date=valid_until.isoformat()
+            )
         else:
             note += "."
         extra = self.field("notes").strip()

@@ -18,8 +18,9 @@ from typing import TYPE_CHECKING, Any, NamedTuple, TypeVar
 from compass_gui.atomic_files import write_atomically
 from compass_gui.core.angles import format_deviation, format_heading
 from compass_gui.core.card_check import check_card
-from compass_gui.core.errors import CompassError, InputError
+from compass_gui.core.errors import CompassError, InputError, error_text
 from compass_gui.core.history import CardHistory, card_history
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP, format_text, translate
 from compass_gui.core.inputs import old_table_departure
 from compass_gui.core.json_fields import Field, loads
 from compass_gui.core.record_json import (
@@ -135,16 +136,25 @@ class ImportDocument:
     size: int
 
 
-LARGE_IMPORT_BYTES = 200_000  # read off the GUI thread, with progress, above this
+LARGE_IMPORT_BYTES = 200_000
+_BOOK = QT_TRANSLATE_NOOP(
+    "InputField", "compass error book"
+)  # read off the GUI thread, with progress, above this
 
 
 def _with_table_note(document: IssuedCard) -> Card:
     """An old card converted from its table says how far the table departs from the exact curve."""
     departure = old_table_departure(document.table, document.model)
-    note = (
-        f"Converted from an old card's table of {len(document.table)} headings: the exact curve "
-        f"departs from it by at most {abs(departure.largest_deg):.2f}° "
-        f"(at {format_heading(departure.compass_deg, 0)})."
+    # the card's note, in the language of the day it is imported (free text, kept as written)
+    note = format_text(
+        translate(
+            "Workspace",
+            "Converted from an old card's table of {headings} headings: the exact curve departs "
+            "from it by at most {largest:.2f}° (at {heading}).",
+        ),
+        headings=len(document.table),
+        largest=abs(departure.largest_deg),
+        heading=format_heading(departure.compass_deg, 0),
     )
     if departure.warning:
         note += f" ⚠ {departure.warning[0].upper()}{departure.warning[1:]}."
@@ -160,14 +170,22 @@ def read_import(path: Path | str) -> ImportDocument:
     try:
         size = path.stat().st_size
         if size > _MAX_IMPORT_BYTES:
-            raise InputError(path.name, "is too large to be a card or a survey")
+            raise InputError(
+                path.name, QT_TRANSLATE_NOOP("InputError", "is too large to be a card or a survey")
+            )
         raw = path.read_bytes()
     except OSError as error:
-        raise InputError(path.name, f"cannot be read ({error.strerror})") from None
+        raise InputError(
+            path.name,
+            QT_TRANSLATE_NOOP("InputError", "cannot be read ({why})"),
+            why=error.strerror,
+        ) from None
     try:
         data = loads(raw)
         if not isinstance(data, dict):
-            raise InputError("", "expected a card or a survey (a JSON object)")
+            raise InputError(
+                "", QT_TRANSLATE_NOOP("InputError", "expected a card or a survey (a JSON object)")
+            )
         doc = Field(data)
         if data.get("format") == SURVEY_FORMAT:
             document: IssuedCard | SurveyRecord = survey_from_document(doc)
@@ -177,7 +195,7 @@ def read_import(path: Path | str) -> ImportDocument:
             if document.table and not document.observations:
                 document = replace(document, card=_with_table_note(document))
     except CompassError as error:
-        raise InputError(path.name, str(error)) from None
+        raise InputError(path.name, "{error}", error=error) from None
     return ImportDocument(path.name, document, size)
 
 
@@ -190,7 +208,11 @@ T = TypeVar("T", int, float, str)
 def _position(text: str) -> CompassPosition:
     """A compass position as the dialog gives it (InputError for anything else)."""
     if text not in COMPASS_POSITIONS:
-        raise InputError("compass position", f"must be one of {', '.join(COMPASS_POSITIONS)}")
+        raise InputError(
+            QT_TRANSLATE_NOOP("InputField", "compass position"),
+            QT_TRANSLATE_NOOP("InputError", "must be one of {positions}"),
+            positions=", ".join(COMPASS_POSITIONS),
+        )
     return text  # narrowed by the check above
 
 
@@ -276,7 +298,11 @@ class Workspace:
         if started is None or not started.done():
             return ""
         error = started.exception()
-        return f"No backup was made at start: {error}" if error is not None else ""
+        if error is None:
+            return ""
+        return translate("Backup", "No backup was made at start: {error}").format(
+            error=error_text(error)
+        )
 
     def backup(self) -> BackupInfo:
         """Back the log up now (checked; the last ten are kept)."""
@@ -549,12 +575,18 @@ class Workspace:
         """
         context = self.current_card_context(compass_id)
         if context is None:
-            raise InputError("compass error book", "there is no card in force to update")
+            raise InputError(
+                _BOOK, QT_TRANSLATE_NOOP("InputError", "there is no card in force to update")
+            )
         verdict = self.book_verdict(compass_id)
         estimate = verdict.estimate if verdict is not None else None
         if verdict is None or estimate is None:
             message = verdict.message if verdict is not None else "no estimate"
-            raise InputError("compass error book", f"B and C cannot be estimated: {message}")
+            raise InputError(
+                _BOOK,
+                QT_TRANSLATE_NOOP("InputError", "B and C cannot be estimated: {message}"),
+                message=message,
+            )
         card = context.card
         used = [c for c in verdict.checks if not c.excluded]  # as the estimate took them
         times = sorted(c.observed for c in used)
@@ -565,12 +597,23 @@ class Workspace:
         )
         ids = ", ".join(str(c.id) for c in sorted(used, key=lambda c: c.id or 0))
         sources = sorted({c.source for c in used})
-        notes = (
-            f"From the compass error book: {len(used)} check{'s' if len(used) != 1 else ''} "
-            f"of {span} (ids {ids}), B and C re-estimated "
-            f"(B {format_deviation(estimate.B_deg, 2)} ± {estimate.std_B_deg:.2f}°, "
-            f"C {format_deviation(estimate.C_deg, 2)} ± {estimate.std_C_deg:.2f}°); "
-            f"A, D, E and λ from card {context.number} of {card.issued.isoformat()}."
+        # the card's note, in the language of the day it is made (free text, kept as written)
+        notes = format_text(
+            translate(
+                "Workspace",
+                "From the compass error book: {checks} of {span} (ids {ids}), B and C re-estimated "
+                "(B {b} ± {std_b:.2f}°, C {c} ± {std_c:.2f}°); A, D, E and λ from card {number} "
+                "of {issued}.",
+            ),
+            checks=translate("Workspace", "%n check(s)", None, len(used)),
+            span=span,
+            ids=ids,
+            b=format_deviation(estimate.B_deg, 2),
+            std_b=estimate.std_B_deg,
+            c=format_deviation(estimate.C_deg, 2),
+            std_c=estimate.std_C_deg,
+            number=context.number,
+            issued=card.issued.isoformat(),
         )
         return replace(
             card,
@@ -619,8 +662,16 @@ class Workspace:
         document, name = read.document, read.name
         known = self.log.already_imported(document)
         if known is not None:
-            what = "card" if isinstance(document, IssuedCard) else "survey"
-            raise InputError(name, f"this {what} is already in the compass log; nothing was added")
+            template = (
+                QT_TRANSLATE_NOOP(
+                    "InputError", "this card is already in the compass log; nothing was added"
+                )
+                if isinstance(document, IssuedCard)
+                else QT_TRANSLATE_NOOP(
+                    "InputError", "this survey is already in the compass log; nothing was added"
+                )
+            )
+            raise InputError(name, template)
         try:
             if isinstance(document, IssuedCard):
                 card = self.log.import_card(document)
@@ -632,7 +683,9 @@ class Workspace:
                 survey = replace(document.survey, state=state)
                 if note:
                     survey = replace(survey, status="abandoned")
-                    note = f"it cannot be resumed here, so it was imported as ended: {note}"
+                    note = translate(
+                        "Workspace", "it cannot be resumed here, so it was imported as ended: {why}"
+                    ).format(why=note)
                 document = replace(document, survey=survey)
             survey = self.log.import_survey(document)
             compass = self.log.compass(survey.compass_id)
@@ -640,7 +693,7 @@ class Workspace:
                 "survey", self.log.vessel(compass.vessel_id), compass, survey=survey, note=note
             )
         except CompassError as error:
-            raise InputError(name, str(error)) from None
+            raise InputError(name, "{error}", error=error) from None
 
     def survey_record(self, survey_id: int) -> SurveyRecord:
         """The survey with its observations, for the report or a file."""

@@ -33,8 +33,10 @@ from compass_gui.core.accuracy import (
 )
 from compass_gui.core.angles import format_heading
 from compass_gui.core.coefficients import ExactCoefficients
+from compass_gui.core.i18n import format_text
 from compass_gui.core.records import IssuedCard
 from compass_gui.ui.lazy_plot import LazyPlot
+from compass_gui.ui.numbers import DecimalSpinBox
 from compass_gui.ui.palettes import PaletteManager
 from compass_gui.ui.tasks import TaskRunner
 
@@ -68,7 +70,7 @@ class AccuracyView(QWidget):
         self.simulated: UpdateErrors | None = None
 
         def spin(value: float, decimals: int, maximum: float, suffix: str) -> QDoubleSpinBox:
-            box = QDoubleSpinBox()
+            box = DecimalSpinBox()  # "0.5" and "0,5" alike, in every language
             box.setDecimals(decimals)
             box.setRange(0.0, maximum)
             box.setSingleStep(0.1)
@@ -194,16 +196,18 @@ class AccuracyView(QWidget):
         self.plot_slot.call("show_errors", analytic, self.simulated)
         best, worst = analytic.best_heading(), analytic.worst_heading()
         text = [
-            self.tr(
-                "Expected error of B: {b_low:.2f}° to {b_high:.2f}°, of C: {c_low:.2f}° to {c_high:.2f}°, depending on the heading."
-            ).format(
+            format_text(
+                self.tr(
+                    "Expected error of B: {b_low:.2f}° to {b_high:.2f}°, of C: {c_low:.2f}° to {c_high:.2f}°, depending on the heading."
+                ),
                 b_low=float(analytic.m_B_deg.min()),
                 b_high=float(analytic.m_B_deg.max()),
                 c_low=float(analytic.m_C_deg.min()),
                 c_high=float(analytic.m_C_deg.max()),
             ),
-            self.tr("Combined expected error of B and C: {value:.2f}°.").format(
-                value=float(analytic.M_deg.max())
+            format_text(
+                self.tr("Combined expected error of B and C: {value:.2f}°."),
+                value=float(analytic.M_deg.max()),
             ),
             self.tr(
                 "Best heading for an update with these instruments: {best}; worst: {worst} (the dashed lines)."
@@ -214,5 +218,9 @@ class AccuracyView(QWidget):
                 self.simulated.compass_deg, self.errors(), coefficients=self._coefficients
             )
             gap = self.simulated.largest_gap(analytic_at)
-            text.append(self.tr("The Monte Carlo check agrees within {gap:.3f}°.").format(gap=gap))
+            text.append(
+                format_text(
+                    self.tr("The Monte Carlo check agrees within {gap:.3f}°."), gap=float(gap)
+                )
+            )
         self.result.setText("\n".join(text))

@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
-from PySide6.QtCore import Qt
+from PySide6.QtCore import QCoreApplication, Qt
 from PySide6.QtWidgets import (
     QAbstractItemView,
     QDialog,
@@ -25,6 +25,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from compass_gui.core.i18n import format_text
 from compass_gui.survey.workspace import BackupInfo
 
 if TYPE_CHECKING:
@@ -36,10 +37,14 @@ __all__ = ["BackupDialog", "confirm_restore", "format_size", "offer_restore_afte
 def format_size(size: int) -> str:
     """A file size as people read it: 812 bytes, 56 kB, 1.3 MB."""
     if size < 1000:
-        return f"{size} bytes"
+        return QCoreApplication.translate("BackupDialog", "%n byte(s)", None, size)
     if size < 1_000_000:
-        return f"{size / 1000:.0f} kB"
-    return f"{size / 1_000_000:.1f} MB"
+        return format_text(
+            QCoreApplication.translate("BackupDialog", "{size:.0f} kB"), size=size / 1000
+        )
+    return format_text(
+        QCoreApplication.translate("BackupDialog", "{size:.1f} MB"), size=size / 1_000_000
+    )
 
 
 def _when(backup: BackupInfo) -> str:
@@ -93,7 +98,7 @@ class BackupDialog(QDialog):
                 self.table.setItem(row, column, item)
         layout.addWidget(self.table)
         self.folder = QLabel(
-            self.tr("In {folder}").format(folder=self._backups[0].path.parent)
+            format_text(self.tr("In {folder}"), folder=str(self._backups[0].path.parent))
             if self._backups
             else ""
         )
@@ -140,11 +145,15 @@ def confirm_restore(parent: QWidget, backup: BackupInfo) -> bool:
     box = _plain_box(
         parent,
         QMessageBox.Icon.Question,
-        parent.tr("Restore from backup"),
-        parent.tr(
-            "Replace the compass log with {backup}?\n\n"
-            "The log as it is now is backed up first: restoring that backup undoes this."
-        ).format(backup=backup.describe()),
+        QCoreApplication.translate("BackupDialog", "Restore from backup"),
+        format_text(
+            QCoreApplication.translate(
+                "BackupDialog",
+                "Replace the compass log with {backup}?\n\n"
+                "The log as it is now is backed up first: restoring that backup undoes this.",
+            ),
+            backup=backup.describe(),
+        ),
     )
     box.setStandardButtons(QMessageBox.StandardButton.Yes | QMessageBox.StandardButton.No)
     box.setDefaultButton(QMessageBox.StandardButton.No)
@@ -161,13 +170,19 @@ def offer_restore_after_damage(window: MainWindow) -> bool:
     latest = workspace.latest_backup()
     text = report.describe()
     if latest is not None:
-        text += "\n\n" + window.tr("Restore the latest backup, {backup}?").format(
-            backup=latest.describe()
+        text += "\n\n" + format_text(
+            QCoreApplication.translate("BackupDialog", "Restore the latest backup, {backup}?"),
+            backup=latest.describe(),
         )
     else:
-        text += "\n\n" + window.tr("There is no backup to restore.")
+        text += "\n\n" + QCoreApplication.translate(
+            "BackupDialog", "There is no backup to restore."
+        )
     box = _plain_box(
-        window, QMessageBox.Icon.Warning, window.tr("The compass log was damaged"), text
+        window,
+        QMessageBox.Icon.Warning,
+        QCoreApplication.translate("BackupDialog", "The compass log was damaged"),
+        text,
     )
     if latest is None:
         box.setStandardButtons(QMessageBox.StandardButton.Ok)

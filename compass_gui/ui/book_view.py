@@ -23,7 +23,7 @@ import time
 from collections.abc import Callable, Sequence
 from typing import TYPE_CHECKING, Any, Literal, cast
 
-from PySide6.QtCore import Qt, QTimer, Signal
+from PySide6.QtCore import QCoreApplication, Qt, QTimer, Signal
 from PySide6.QtGui import QColor
 from PySide6.QtWidgets import (
     QAbstractItemView,
@@ -42,7 +42,8 @@ from PySide6.QtWidgets import (
 )
 
 from compass_gui.core.angles import parse_heading
-from compass_gui.core.errors import CompassError, InputError
+from compass_gui.core.errors import CompassError, InputError, error_text
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP, format_text, number
 from compass_gui.core.position import format_position, format_utc
 from compass_gui.core.records import CompassCheck, IssuedCard
 from compass_gui.survey.auto_checks import (
@@ -71,16 +72,18 @@ __all__ = ["ApplicationFeed", "BookView"]
 
 # two lines each: nine columns beside the entry on a 1280 px screen
 COLUMNS = (
-    "Time\n(UTC)",
-    "Position",
-    "Compass\n(°)",
-    "From",
-    "Deviation\n(°, E +)",
-    "Card\n(°)",
-    "Differ-\nence (°)",
-    "Deflec-\ntor",
-    "Mark",
+    QT_TRANSLATE_NOOP("BookView", "Time\n(UTC)"),
+    QT_TRANSLATE_NOOP("BookView", "Position"),
+    QT_TRANSLATE_NOOP("BookView", "Compass\n(°)"),
+    QT_TRANSLATE_NOOP("BookView", "From"),
+    QT_TRANSLATE_NOOP("BookView", "Deviation\n(°, E +)"),
+    QT_TRANSLATE_NOOP("BookView", "Card\n(°)"),
+    QT_TRANSLATE_NOOP("BookView", "Differ-\nence (°)"),
+    QT_TRANSLATE_NOOP("BookView", "Deflec-\ntor"),
+    QT_TRANSLATE_NOOP("BookView", "Mark"),
 )
+# the field a missing shore reading is said of (an error's field is translated where shown)
+SHORE_FIELD = QT_TRANSLATE_NOOP("InputField", "deflector ashore")
 
 
 class ApplicationFeed:
@@ -207,7 +210,9 @@ class BookView(QWidget):
         # the book
         self.table = QTableWidget(0, len(COLUMNS))
         self.table.setObjectName("checks")
-        self.table.setHorizontalHeaderLabels([self.tr(c) for c in COLUMNS])
+        self.table.setHorizontalHeaderLabels(
+            [QCoreApplication.translate("BookView", c) for c in COLUMNS]
+        )
         self.table.verticalHeader().setVisible(False)
         self.table.setEditTriggers(QAbstractItemView.EditTrigger.NoEditTriggers)
         self.table.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
@@ -224,9 +229,10 @@ class BookView(QWidget):
         self.count = QLabel()
         self.count.setTextFormat(Qt.TextFormat.PlainText)
         self.auto_box = QCheckBox(
-            self.tr(
-                "Record checks &automatically (every {minutes:g} min on a steady heading)"
-            ).format(minutes=DEFAULT_INTERVAL_S / 60.0)
+            format_text(
+                self.tr("Record checks &automatically (every {minutes:g} min on a steady heading)"),
+                minutes=DEFAULT_INTERVAL_S / 60.0,
+            )
         )
         self.auto_box.setToolTip(
             self.tr(
@@ -346,7 +352,9 @@ class BookView(QWidget):
             )
         except (CompassError, StoreError) as error:
             self._checks, self.verdict = [], None
-            self.problem.setText(self.tr("The book cannot be read: {reason}").format(reason=error))
+            self.problem.setText(
+                format_text(self.tr("The book cannot be read: {reason}"), reason=error_text(error))
+            )
         self._show_checks()
         self._show_verdict()
         self._show_auto()
@@ -398,7 +406,7 @@ class BookView(QWidget):
                 options.deviation(check.deviation_deg - card).replace("°", "")
                 if card is not None
                 else "—",
-                f"{check.force:.1f}" if check.force is not None else "",
+                number(check.force, ".1f") if check.force is not None else "",
                 ", ".join(marks),
             )
             for column, text in enumerate(cells):
@@ -425,8 +433,10 @@ class BookView(QWidget):
             self.table.setCurrentCell(min(max(current, 0), len(self._checks) - 1), 0)
         used = sum(1 for c in self._checks if not c.excluded)
         self.count.setText(
-            self.tr("{count} checks in the book, {used} in the estimate.").format(
-                count=len(self._checks), used=used
+            format_text(
+                self.tr("{checks}, {used} in the estimate."),
+                checks=self.tr("%n check(s) in the book", "", len(self._checks)),
+                used=used,
             )
             if self._checks
             else self.tr("No checks in the book yet.")
@@ -503,11 +513,14 @@ class BookView(QWidget):
         try:
             shore = None
             if self.shore.text().strip():
-                shore = parse_readings(self.shore.text(), "deflector ashore").mean
+                shore = parse_readings(self.shore.text(), SHORE_FIELD).mean
             elif read.readings is not None:
                 raise InputError(
-                    "deflector ashore",
-                    "a deflector reading aboard is compared with one ashore: give it (it is kept)",
+                    SHORE_FIELD,
+                    QT_TRANSLATE_NOOP(
+                        "InputError",
+                        "a deflector reading aboard is compared with one ashore: give it (it is kept)",
+                    ),
                 )
             check = check_from_entry(
                 entry,
@@ -519,11 +532,14 @@ class BookView(QWidget):
             )
             stored = self.workspace.add_check(check)
         except (CompassError, StoreError) as error:  # a full disk: the entry stays as typed
-            self.problem.setText(self.tr("Not recorded: {reason}").format(reason=error))
+            self.problem.setText(
+                format_text(self.tr("Not recorded: {reason}"), reason=error_text(error))
+            )
             return None
         self.editor.set_entry(carried_entry(entry))
         self.problem.setText(
-            self.tr("Recorded: {deviation} on compass heading {heading}.").format(
+            format_text(
+                self.tr("Recorded: {deviation} on compass heading {heading}."),
                 deviation=self._options.deviation(stored.deviation_deg),
                 heading=self._options.heading(stored.compass_deg),
             )
@@ -548,7 +564,9 @@ class BookView(QWidget):
         try:
             self.workspace.set_check_excluded(check.id, not check.excluded)
         except (CompassError, StoreError) as error:
-            self.problem.setText(self.tr("Not changed: {reason}").format(reason=error))
+            self.problem.setText(
+                format_text(self.tr("Not changed: {reason}"), reason=error_text(error))
+            )
             return
         self.reload()
         self.book_changed.emit()
@@ -621,7 +639,9 @@ class BookView(QWidget):
             try:
                 stored = self.workspace.add_check(check)
             except (CompassError, StoreError) as error:
-                auto.status = f"not recorded: {error}"
+                auto.status = format_text(
+                    self.tr("not recorded: {reason}"), reason=error_text(error)
+                )
             else:
                 self.reload()
                 self.book_changed.emit()

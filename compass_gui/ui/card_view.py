@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import TYPE_CHECKING, cast
 
-from PySide6.QtCore import QEvent, QSize, Qt, Signal
+from PySide6.QtCore import QCoreApplication, QEvent, QSize, Qt, Signal
 from PySide6.QtWidgets import (
     QAbstractItemView,
     QComboBox,
@@ -31,6 +31,7 @@ from PySide6.QtWidgets import (
 )
 
 from compass_gui.core.coefficients import COEFFICIENT_NAMES, ShieldingConstants
+from compass_gui.core.i18n import format_text, number
 from compass_gui.core.model import DeviationTable, table_headings
 from compass_gui.core.records import IssuedCard, MagnetSet
 from compass_gui.survey.workspace import DisplayOptions, UnfinishedRow
@@ -154,13 +155,14 @@ class DeviationTableWidget(QTableWidget):
         return [item.text() if item is not None else "" for item in items]
 
 
-def unfinished_kind(widget: QWidget, kind: str) -> str:
+def unfinished_kind(kind: str) -> str:
     """What a survey of this kind is called on screen ("single-heading update"…)."""
-    return {
-        "full": widget.tr("full compensation"),
-        "update": widget.tr("single-heading update"),
-        "lambda": widget.tr("λ from the deflector"),
-    }.get(kind, kind)
+    names = {
+        "full": QCoreApplication.translate("CardView", "full compensation"),
+        "update": QCoreApplication.translate("CardView", "single-heading update"),
+        "lambda": QCoreApplication.translate("CardView", "λ from the deflector"),
+    }
+    return names.get(kind, kind)
 
 
 class CardView(QWidget):
@@ -369,7 +371,7 @@ class CardView(QWidget):
             self.validity.setText("")
             return
         card = context.card
-        self.title.setText(f"{context.vessel.name} — {self._compass_label(context)}")
+        self.title.setText(f"{context.vessel.name} — {context.compass.label}")
         self.subtitle.setText(self._how_made(context))
         self._show_validity(context, options)
         model = context.model
@@ -381,13 +383,19 @@ class CardView(QWidget):
                 item.setTextAlignment(Qt.AlignmentFlag.AlignCenter)
                 self.coefficients.setItem(row, column, item)
         self.lam.setText(
-            f"{card.lam:.4f}"
+            number(card.lam, ".4f")
             if card.lam is not None
             else self.tr("not determined (needed for single-heading updates)")
         )
         k = ShieldingConstants.from_coefficients(card.coefficients).as_dict()
         self.constants.setText(
-            f"M {k['M']:+.2f}°, N {k['N']:.4f}, U {k['U']:+.2f}°, V {k['V']:.4f}"
+            format_text(
+                self.tr("M {m:+.2f}°, N {n:.4f}, U {u:+.2f}°, V {v:.4f}"),
+                m=k["M"],
+                n=k["N"],
+                u=k["U"],
+                v=k["V"],
+            )
         )  # the constants' own letters: the manual says what they are
         self._show_correctors(context)
         self._show_update(context, options)
@@ -421,7 +429,7 @@ class CardView(QWidget):
             row = QHBoxLayout()
             label = QLabel(
                 self.tr("Unfinished: {what} of {started}, not yet a card.").format(
-                    what=unfinished_kind(self, survey.kind),
+                    what=unfinished_kind(survey.kind),
                     started=survey.started.strftime("%Y-%m-%d %H:%M"),
                 )
             )
@@ -440,14 +448,6 @@ class CardView(QWidget):
         self.unfinished.setVisible(bool(surveys))
         self._restyle(self._palettes.colours)
 
-    def _compass_label(self, context: IssuedCard) -> str:
-        position = {
-            "standard": self.tr("Standard compass"),
-            "steering": self.tr("Steering compass"),
-            "spare": self.tr("Spare compass"),
-        }[context.compass.position]
-        return f"{position}, S/N {context.compass.serial}" if context.compass.serial else position
-
     def _how_made(self, context: IssuedCard) -> str:
         card = context.card
         kind = {
@@ -456,11 +456,13 @@ class CardView(QWidget):
             "lambda": self.tr("λ determined with the deflector"),
             "imported": self.tr("Imported card"),
         }[card.kind]
-        parts = [self.tr("Card {number}: {kind}").format(number=context.number, kind=kind)]
+        parts = [format_text(self.tr("Card {number}: {kind}"), number=context.number, kind=kind)]
         if card.kind == "update" and context.previous is not None:
             parts.append(
-                self.tr("of card {number} of {date}").format(
-                    number=context.previous[0], date=context.previous[1]
+                format_text(
+                    self.tr("of card {number} of {date}"),
+                    number=context.previous[0],
+                    date=context.previous[1],
                 )
             )
         parts.append(self.tr("issued {date}").format(date=card.issued.isoformat()))
@@ -483,22 +485,22 @@ class CardView(QWidget):
                 left = (card.valid_until - options.today).days
                 if left < 0:
                     texts.append(
-                        self.tr("Valid until {date}: expired {days} days ago.").format(
-                            date=card.valid_until.isoformat(), days=-left
+                        self.tr("Valid until {date}: expired %n day(s) ago.", "", -left).format(
+                            date=card.valid_until.isoformat()
                         )
                     )
                     warn = True
                 else:
                     texts.append(
-                        self.tr("Valid until {date} ({days} days left).").format(
-                            date=card.valid_until.isoformat(), days=left
+                        self.tr("Valid until {date} (%n day(s) left).", "", left).format(
+                            date=card.valid_until.isoformat()
                         )
                     )
             age = card.age_days(options.today)
             if age > options.card_age_limit_days:
                 texts.append(
-                    self.tr("The card is {age} days old (limit {limit}).").format(
-                        age=age, limit=options.card_age_limit_days
+                    self.tr("The card is %n day(s) old (limit {limit}).", "", age).format(
+                        limit=options.card_age_limit_days
                     )
                 )
                 warn = True
@@ -510,7 +512,7 @@ class CardView(QWidget):
                         "The compass needs adjusting: the update found the card off by up to {off} (tolerance {tol}); the validity is not extended."
                     ).format(
                         off=options.deviation(card.update.off_by_deg).lstrip("+"),
-                        tol=f"{card.update.tolerance:g}°",
+                        tol=number(card.update.tolerance, "g") + "°",
                     )
                 )
                 warn = True
@@ -550,7 +552,7 @@ class CardView(QWidget):
         if update is None:
             return
         off = options.deviation(update.off_by_deg).lstrip("+")
-        tolerance = f"{update.tolerance:g}°"
+        tolerance = number(update.tolerance, "g") + "°"
         verdicts = {
             "within": self.tr(
                 "Within tolerance: the card was off by at most {off} (tolerance {tol}); no adjustment. The card's validity is extended."
@@ -569,9 +571,10 @@ class CardView(QWidget):
             ),
         }
         lines = [
-            self.tr(
-                "On compass heading {heading}: deviation {deviation}; deflector reading {force:.1f} aboard, {shore:.1f} ashore."
-            ).format(
+            format_text(
+                self.tr(
+                    "On compass heading {heading}: deviation {deviation}; deflector reading {force:.1f} aboard, {shore:.1f} ashore."
+                ),
                 heading=options.heading(update.compass_deg, 0),
                 deviation=options.deviation(update.deviation_deg),
                 force=update.force,

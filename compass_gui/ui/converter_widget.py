@@ -16,7 +16,8 @@ from PySide6.QtWidgets import QFormLayout, QLabel, QLineEdit, QVBoxLayout, QWidg
 
 from compass_gui.core.angles import format_deviation, parse_heading, parse_signed_angle
 from compass_gui.core.converter import convert
-from compass_gui.core.errors import CompassError
+from compass_gui.core.errors import CompassError, error_text
+from compass_gui.core.i18n import format_text
 from compass_gui.core.position import POSITION_EXAMPLE, parse_position
 from compass_gui.core.records import IssuedCard
 from compass_gui.survey.workspace import DisplayOptions
@@ -38,9 +39,10 @@ class ConverterWidget(QWidget):
         self.position = QLineEdit()
         self.position.setPlaceholderText("53 25.8 N 14 33 E")
         self.position.setToolTip(
-            self.tr(
-                "The ship's position ({example}): the model's variation there is offered"
-            ).format(example=POSITION_EXAMPLE)
+            format_text(
+                self.tr("The ship's position ({example}): the model's variation there is offered"),
+                example=POSITION_EXAMPLE,
+            )
         )
         self.model_note = QLabel()
         self.model_note.setWordWrap(True)
@@ -110,8 +112,10 @@ class ConverterWidget(QWidget):
             self.card_label.setText(self.tr("No card in view."))
         else:
             self.card_label.setText(
-                self.tr("With card {number} of {date}").format(
-                    number=context.number, date=context.card.issued.isoformat()
+                format_text(
+                    self.tr("With card {number} of {date}"),
+                    number=context.number,
+                    date=context.card.issued.isoformat(),
                 )
             )
         self._recompute(self._last)
@@ -128,11 +132,12 @@ class ConverterWidget(QWidget):
 
             field = earth_field(parse_position(text), dt.datetime.now(dt.UTC))
         except CompassError as error:
-            self.model_note.setText(str(error))
+            self.model_note.setText(error_text(error))
             return
         self.model_variation = field.declination_deg
         # short: the dock is narrow; what it means is in the tooltip
-        note = self.tr("{model}: {value} ± {sigma:.1f}° (Ctrl+M)").format(
+        note = format_text(
+            self.tr("{model}: {value} ± {sigma:.1f}° (Ctrl+M)"),
             model=field.model,
             value=format_deviation(field.declination_deg, style="letter"),
             sigma=field.declination_sigma_deg,
@@ -194,7 +199,7 @@ class ConverterWidget(QWidget):
             result = convert(self._context.model, variation, **{source: heading})
         except CompassError as error:
             self._clear_results(source)
-            self.message.setText(str(error))
+            self.message.setText(error_text(error))
             return
         self.message.setText("")
         values = {

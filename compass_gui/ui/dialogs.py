@@ -21,12 +21,17 @@ from PySide6.QtWidgets import (
 )
 
 from compass_gui.core.errors import InputError
+from compass_gui.core.i18n import format_text
 from compass_gui.core.records import COMPASS_POSITIONS, check_imo
 from compass_gui.core.settings import ALL_SETTINGS, Setting
 from compass_gui.survey.workspace import RecordCount
 from compass_gui.ui.text import message_box
 
-__all__ = ["CompassDialog", "SettingsDialog", "VesselDialog", "confirm_delete"]
+__all__ = ["LANGUAGE_NAMES", "CompassDialog", "SettingsDialog", "VesselDialog", "confirm_delete"]
+
+# Each language by its own name, never translated: a user who cannot read the language shown
+# still finds their own. "" is the system's language (its words are translated).
+LANGUAGE_NAMES = {"en": "English", "ru": "Русский", "pl": "Polski"}
 
 
 class _FormDialog(QDialog):
@@ -99,7 +104,7 @@ class VesselDialog(_FormDialog):
         try:
             check_imo(self.imo.text())
         except InputError as error:
-            return self.tr("IMO number: {message}").format(message=error.message)
+            return format_text(self.tr("IMO number: {message}"), message=error.translated_message())
         return ""
 
     def values(self) -> tuple[str, str, str]:
@@ -150,10 +155,11 @@ class SettingsDialog(_FormDialog):
     def __init__(self, values: dict[str, Any], parent: QWidget | None = None) -> None:
         super().__init__(self.tr("Settings"), parent)
         self.editors: dict[str, QWidget] = {}
-        for setting in ALL_SETTINGS:
+        # the language first: found at once by one who cannot read the language shown
+        for setting in sorted(ALL_SETTINGS, key=lambda s: s.key != "language"):
             if setting.key == "palette":
                 continue  # chosen from the View menu
-            editor = self._editor(setting, values[setting.key])
+            editor = self._editor(setting, values.get(setting.key, setting.default))
             self.editors[setting.key] = editor
             # one line each: a wrapped label in a form is cut off (Qt does not give it the
             # height its second line needs); the dialog is as wide as the longest instead
@@ -170,7 +176,7 @@ class SettingsDialog(_FormDialog):
         if setting.choices:
             box = QComboBox()
             for choice in setting.choices:
-                box.addItem(self._choice_text(choice), choice)
+                box.addItem(self._choice_text(setting.key, choice), choice)
             box.setCurrentIndex(max(box.findData(value), 0))
             return box
         if setting.type is int:
@@ -187,13 +193,34 @@ class SettingsDialog(_FormDialog):
             return dspin
         return QLineEdit(str(value))
 
-    def _choice_text(self, choice: object) -> str:
-        """A choice in words where its stored value is a code."""
-        words = {
-            "decimal": self.tr("decimal degrees (12.5°)"),
-            "dm": self.tr("degrees and minutes (12°30′)"),
+    def _choice_text(self, key: str, choice: object) -> str:
+        """A choice in words where its stored value is a code (the value stored stays the code)."""
+        if key == "language":
+            if not choice:
+                return self.tr("System language")
+            return LANGUAGE_NAMES.get(str(choice), str(choice))
+        words: dict[str, dict[object, str]] = {
+            "angle_format": {
+                "decimal": self.tr("decimal degrees (12.5°)"),
+                "dm": self.tr("degrees and minutes (12°30′)"),
+            },
+            "palette": {
+                "day": self.tr("day"),
+                "dusk": self.tr("dusk"),
+                "night": self.tr("night"),
+            },
+            "paper": {
+                "A4": self.tr("A4"),
+                "Letter": self.tr("Letter"),
+            },
+            "feed_source": {
+                "off": self.tr("off"),
+                "udp": self.tr("UDP (the bridge network)"),
+                "serial": self.tr("serial port"),
+            },
+            "feed_send": {0: self.tr("off"), 1: self.tr("on")},
         }
-        return words.get(str(choice), str(choice))
+        return words.get(key, {}).get(choice, str(choice))
 
     def values(self) -> dict[str, Any]:
         result: dict[str, Any] = {}
@@ -213,20 +240,33 @@ def confirm_delete(parent: QWidget, what: str, count: RecordCount) -> bool:
         box = message_box(  # plain text: ``what`` names a vessel or a compass as the user typed it
             parent,
             QMessageBox.Icon.Warning,
-            parent.tr("Delete"),
-            parent.tr("Delete {what} and everything recorded on it?").format(what=what),
-            parent.tr(
-                "It has {records}. They will be deleted from the compass log for good; export them first to keep a copy."
-            ).format(records=count.describe()),
+            QCoreApplication.translate("ConfirmDelete", "Delete"),
+            format_text(
+                QCoreApplication.translate(
+                    "ConfirmDelete", "Delete {what} and everything recorded on it?"
+                ),
+                what=what,
+            ),
+            format_text(
+                QCoreApplication.translate(
+                    "ConfirmDelete",
+                    "It has {records}. They will be deleted from the compass log for good; "
+                    "export them first to keep a copy.",
+                ),
+                records=count.describe(),
+            ),
         )
     else:
         box = message_box(
             parent,
             QMessageBox.Icon.Warning,
-            parent.tr("Delete"),
-            parent.tr("Delete {what}?").format(what=what),
+            QCoreApplication.translate("ConfirmDelete", "Delete"),
+            format_text(QCoreApplication.translate("ConfirmDelete", "Delete {what}?"), what=what),
         )
-    delete = box.addButton(parent.tr("Delete"), QMessageBox.ButtonRole.DestructiveRole)
+    delete = box.addButton(
+        QCoreApplication.translate("ConfirmDelete", "Delete"),
+        QMessageBox.ButtonRole.DestructiveRole,
+    )
     cancel = box.addButton(QMessageBox.StandardButton.Cancel)
     box.setDefaultButton(cancel)
     box.exec()

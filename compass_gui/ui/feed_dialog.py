@@ -15,7 +15,7 @@ import time
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
-from PySide6.QtCore import QEvent, QObject, Qt, QTimer
+from PySide6.QtCore import QCoreApplication, QEvent, QObject, Qt, QTimer
 from PySide6.QtGui import QHideEvent, QShowEvent
 from PySide6.QtWidgets import (
     QAbstractButton,
@@ -33,6 +33,8 @@ from PySide6.QtWidgets import (
 )
 
 from compass_gui.core.angles import format_deviation, format_heading
+from compass_gui.core.errors import error_text
+from compass_gui.core.i18n import format_text
 from compass_gui.core.position import format_position, format_utc
 from compass_gui.core.settings import (
     FEED_SEND,
@@ -56,7 +58,11 @@ __all__ = ["FeedDialog", "show_feed_dialog", "start_feed_after_first_paint"]
 
 def _age(received: float, now: float) -> str:
     age = max(now - received, 0.0)
-    return f"{age:.1f} s ago" if age < 60 else f"{age / 60:.0f} min ago"
+    if age < 60:
+        return format_text(QCoreApplication.translate("FeedDialog", "{age:.1f} s ago"), age=age)
+    return format_text(
+        QCoreApplication.translate("FeedDialog", "{minutes:.0f} min ago"), minutes=age / 60
+    )
 
 
 class FeedDialog(QDialog):
@@ -217,12 +223,14 @@ class FeedDialog(QDialog):
         used = self.feed.latest_heading(fix.kind) is not None
         extra = ""
         if fix.deviation_deg is not None:
-            extra += self.tr("; deviation {value}").format(
-                value=format_deviation(fix.deviation_deg, style="letter")
+            extra += format_text(
+                self.tr("; deviation {value}"),
+                value=format_deviation(fix.deviation_deg, style="letter"),
             )
         if fix.variation_deg is not None:
-            extra += self.tr("; variation {value}").format(
-                value=format_deviation(fix.variation_deg, style="letter")
+            extra += format_text(
+                self.tr("; variation {value}"),
+                value=format_deviation(fix.variation_deg, style="letter"),
             )
         return (
             f"{format_heading(fix.heading_deg)}  ({fix.talker}{fix.sentence}, "
@@ -237,12 +245,14 @@ class FeedDialog(QDialog):
         if code == "serial" and not self.serial_port.currentText().strip():
             return self.tr("Give the serial port, like /dev/ttyUSB0 or COM3.")
         if code == "udp" and not _is_address(self.udp_address.text().strip()):
-            return self.tr(
-                "{address!r} is not an IP address; 0.0.0.0 listens on every network."
-            ).format(address=self.udp_address.text())
+            return format_text(
+                self.tr("{address!r} is not an IP address; 0.0.0.0 listens on every network."),
+                address=self.udp_address.text(),
+            )
         if self.send.isChecked() and not _is_address(self.send_address.text().strip()):
-            return self.tr("{address!r} is not an IP address to send the heading to.").format(
-                address=self.send_address.text()
+            return format_text(
+                self.tr("{address!r} is not an IP address to send the heading to."),
+                address=self.send_address.text(),
             )
         return ""
 
@@ -270,7 +280,9 @@ class FeedDialog(QDialog):
             self.workspace.set_setting(FEED_SEND_PORT, self.send_port.value())
         except (ValueError, StoreError) as error:
             # the feed starts all the same; only the next start-up will not know
-            self.message.setText(self.tr("Not kept in the log: {why}").format(why=error))
+            self.message.setText(
+                format_text(self.tr("Not kept in the log: {why}"), why=error_text(error))
+            )
         start_source(self.feed, source, port, address, serial_port, baud)
         self._apply_sending()
         self.refresh()
@@ -288,7 +300,12 @@ class FeedDialog(QDialog):
         window = self.parent()
         context = getattr(window, "context", None)  # the card shown in the main window
         if context is not None:
-            sender.set_card(context.model, f"card {context.number} of {context.card.issued}")
+            label = format_text(
+                self.tr("card {number} of {date}"),
+                number=context.number,
+                date=context.card.issued.isoformat(),
+            )
+            sender.set_card(context.model, label)
         if not getattr(self, "_listening_to_sender", False):
             sender.status.connect(self.send_status.setText)
             self._listening_to_sender = True

@@ -22,6 +22,7 @@ from PySide6.QtWidgets import (
 from compass_gui.core.coefficients import COEFFICIENT_NAMES
 from compass_gui.core.errors import CompassError
 from compass_gui.core.history import CardHistory
+from compass_gui.core.i18n import format_text, number
 from compass_gui.survey.workspace import DisplayOptions, StoreError
 from compass_gui.ui.lazy_plot import LazyPlot
 from compass_gui.ui.palettes import PaletteManager
@@ -127,16 +128,19 @@ class HistoryView(QWidget):
             return
         options = self._options
         self.book_line.setText(
-            self.tr(
-                "The compass error book on {date}: B {b} ± {sb}, C {c} ± {sc} from {n} checks "
-                "(the stars on the plot: its estimate at each check since the card)."
-            ).format(
+            format_text(
+                self.tr(
+                    "The compass error book on {date}: B {b} ± {sb:.2f}°, C {c} ± {sc:.2f}° "
+                    "from %n check(s) "
+                    "(the stars on the plot: its estimate at each check since the card).",
+                    "",
+                    estimate.used,
+                ),
                 date=day.isoformat(),
                 b=options.deviation(estimate.B_deg, 2),
-                sb=f"{estimate.std_B_deg:.2f}°",
+                sb=float(estimate.std_B_deg),
                 c=options.deviation(estimate.C_deg, 2),
-                sc=f"{estimate.std_C_deg:.2f}°",
-                n=estimate.used,
+                sc=float(estimate.std_C_deg),
             )
         )
 
@@ -187,7 +191,7 @@ class HistoryView(QWidget):
                 point.card.issued.isoformat(),
                 kinds[point.card.kind],
                 *(options.deviation(point.coefficients_deg[name], 2) for name in COEFFICIENT_NAMES),
-                f"{point.card.lam:.4f}" if point.card.lam is not None else "—",
+                number(point.card.lam, ".4f") if point.card.lam is not None else "—",
                 moved,
             ]
             for column, text in enumerate(cells):
@@ -197,14 +201,13 @@ class HistoryView(QWidget):
         self._drifted_rows = drifted
         self._recolour()
         lines = [
-            self.tr(
-                "{count} cards since {first}. The card in force is {age} days old (limit {limit})."
-            ).format(
-                count=len(history.points),
-                first=history.points[0].card.issued.isoformat(),
-                age=history.age_days,
-                limit=history.age_limit_days,
+            self.tr("%n card(s) since {first}.", "", len(history.points)).format(
+                first=history.points[0].card.issued.isoformat()
             )
+            + " "
+            + self.tr(
+                "The card in force is %n day(s) old (limit {limit}).", "", history.age_days or 0
+            ).format(limit=history.age_limit_days)
         ]
         if history.is_old:
             lines.append(
@@ -215,9 +218,15 @@ class HistoryView(QWidget):
         beyond = [p for p in history.points if p.drifted]
         if beyond:
             last = beyond[-1]
+            names = list(last.drifted)
+            together = (
+                self.tr("{names} and {last}").format(names=", ".join(names[:-1]), last=names[-1])
+                if len(names) > 1
+                else "".join(names)
+            )
             lines.append(
                 self.tr("⚠ On {date} {names} had moved beyond the tolerance.").format(
-                    date=last.card.issued.isoformat(), names=" and ".join(last.drifted)
+                    date=last.card.issued.isoformat(), names=together
                 )
             )
         self.summary.setText(" ".join(lines))

@@ -12,7 +12,7 @@ from contextlib import contextmanager, suppress
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from PySide6.QtCore import QSize, Qt
+from PySide6.QtCore import QSize, Qt, QTimer
 from PySide6.QtGui import (
     QAction,
     QActionGroup,
@@ -41,9 +41,17 @@ from PySide6.QtWidgets import (
 
 from compass_gui import __version__
 from compass_gui.core.card_check import DamagedCardError
-from compass_gui.core.errors import CompassError
+from compass_gui.core.errors import CompassError, error_text
+from compass_gui.core.i18n import format_text
 from compass_gui.core.records import Card, IssuedCard
-from compass_gui.core.settings import ALL_SETTINGS, FEED_SOURCE, PALETTE, PAPER, TABLE_STEP
+from compass_gui.core.settings import (
+    ALL_SETTINGS,
+    FEED_SOURCE,
+    LANGUAGE,
+    PALETTE,
+    PAPER,
+    TABLE_STEP,
+)
 from compass_gui.survey.workspace import (
     LARGE_IMPORT_BYTES,
     HasRecordsError,
@@ -60,6 +68,7 @@ from compass_gui.ui.card_view import CardView
 from compass_gui.ui.converter_widget import ConverterWidget
 from compass_gui.ui.dialogs import CompassDialog, SettingsDialog, VesselDialog, confirm_delete
 from compass_gui.ui.history_view import HistoryView
+from compass_gui.ui.language import current_language, resolve_language, switch_language
 from compass_gui.ui.lazy_plot import build_after_first_paint
 from compass_gui.ui.navigator import Navigator, NavigatorItem
 from compass_gui.ui.palettes import PaletteManager
@@ -68,6 +77,7 @@ from compass_gui.ui.tasks import TaskRunner
 from compass_gui.ui.text import message_box, plain_message, plain_tooltip
 
 if TYPE_CHECKING:
+    from compass_gui.survey.flow import SurveyFlow
     from compass_gui.survey.workspace import BackupInfo
     from compass_gui.ui.wizards.common import FlowWizard
 
@@ -415,7 +425,7 @@ class MainWindow(QMainWindow):
             elif compass_id is not None:
                 context = workspace.current_card_context(compass_id)
         except DamagedCardError as error:  # never shown, never printed
-            damaged = str(error)
+            damaged = error_text(error)
         self.context = context
         self._tell_sender(context)
         heading = ""
@@ -518,7 +528,7 @@ class MainWindow(QMainWindow):
     # --- vessels and compasses ------------------------------------------------------------------
 
     def _report(self, error: Exception) -> None:
-        plain_message(self, QMessageBox.Icon.Warning, self.tr("Not done"), str(error))
+        plain_message(self, QMessageBox.Icon.Warning, self.tr("Not done"), error_text(error))
 
     def add_vessel(self) -> None:
         dialog = VesselDialog(self, title=self.tr("Add vessel"))
@@ -626,7 +636,7 @@ class MainWindow(QMainWindow):
         try:
             read = read_import(path)
         except CompassError as error:
-            self._not_imported(str(error))
+            self._not_imported(error_text(error))
             return False
         return self._store_import(read)
 
@@ -642,7 +652,7 @@ class MainWindow(QMainWindow):
         try:
             result = self.workspace.store_import(read)
         except (CompassError, StoreError) as error:
-            self._not_imported(str(error))
+            self._not_imported(error_text(error))
             return False
         if result.card is not None:
             self.refresh(
@@ -770,9 +780,7 @@ class MainWindow(QMainWindow):
 
         wizard = open_wizard(kind, self.workspace, compass_id, self.palettes, self)
         if wizard is not None:
-            self.wizard = wizard
-            wizard.card_made.connect(self._card_made)
-            wizard.finished.connect(lambda _: self.refresh())
+            self._keep_wizard(wizard)
         return wizard
 
     def start_update_from_book(self) -> FlowWizard | None:
@@ -790,9 +798,7 @@ class MainWindow(QMainWindow):
             "update", self.workspace, compass_id, self.palettes, self, prefill=prefill
         )
         if wizard is not None:
-            self.wizard = wizard
-            wizard.card_made.connect(self._card_made)
-            wizard.finished.connect(lambda _: self.refresh())
+            self._keep_wizard(wizard)
         return wizard
 
     def resume_survey(self, survey: UnfinishedRow) -> FlowWizard | None:
@@ -812,9 +818,24 @@ class MainWindow(QMainWindow):
             resume=survey.id,
         )
         if wizard is not None:
-            self.wizard = wizard
-            wizard.card_made.connect(self._card_made)
-            wizard.finished.connect(lambda _: self.refresh())
+            self._keep_wizard(wizard)
+        return wizard
+
+    def _keep_wizard(self, wizard: FlowWizard) -> None:
+        self.wizard = wizard
+        wizard.card_made.connect(self._card_made)
+        wizard.finished.connect(lambda _: self.refresh())
+
+    def adopt_wizard(self, flow: SurveyFlow) -> FlowWizard:
+        """Show the wizard of ``flow`` where it is (after a language switch: the same survey, page
+        and fields, which the flow holds)."""
+        from compass_gui.ui.wizards import WIZARDS
+
+        wizard = WIZARDS[flow.KIND](flow, self.palettes, self)  # type: ignore[arg-type]
+        wizard.setWindowModality(Qt.WindowModality.WindowModal)
+        wizard.setAttribute(Qt.WidgetAttribute.WA_DeleteOnClose)
+        wizard.show()
+        self._keep_wizard(wizard)
         return wizard
 
     def _resume_row(self, item: NavigatorItem) -> None:
@@ -854,7 +875,7 @@ class MainWindow(QMainWindow):
         try:
             yield
         except (CompassError, StoreError) as error:
-            self.statusBar().showMessage(str(error), 10000)
+            self.statusBar().showMessage(error_text(error), 10000)
 
     @contextmanager
     def _not_saved(self) -> Iterator[None]:
@@ -862,7 +883,7 @@ class MainWindow(QMainWindow):
         try:
             yield
         except StoreError as error:
-            plain_message(self, QMessageBox.Icon.Warning, self.tr("Not saved"), str(error))
+            plain_message(self, QMessageBox.Icon.Warning, self.tr("Not saved"), error_text(error))
 
     @contextmanager
     def _refused(self) -> Iterator[None]:
@@ -870,7 +891,7 @@ class MainWindow(QMainWindow):
         try:
             yield
         except (CompassError, StoreError) as error:
-            QMessageBox.warning(self, self.tr("Not printed"), str(error))
+            QMessageBox.warning(self, self.tr("Not printed"), error_text(error))
 
     def _pdf_path(self, title: str, suggested: str) -> str:
         path, _ = QFileDialog.getSaveFileName(
@@ -1048,6 +1069,10 @@ class MainWindow(QMainWindow):
                     except ValueError as error:
                         self._report(error)
             self._picked(self.selected)
+            code = resolve_language(self.workspace.setting(LANGUAGE))
+            if code != current_language():
+                # after the dialog has gone: the window is built again in the new language
+                QTimer.singleShot(0, lambda: switch_language(self, code))
 
     def _tell_sender(self, context: IssuedCard | None) -> None:
         """The corrected heading is sent through the card shown (only if sending was ever begun)."""
@@ -1057,7 +1082,15 @@ class MainWindow(QMainWindow):
 
         sender = existing_sender()
         if sender is not None:
-            label = f"card {context.number} of {context.card.issued}" if context else ""
+            label = (
+                format_text(
+                    self.tr("card {number} of {date}"),
+                    number=context.number,
+                    date=context.card.issued.isoformat(),
+                )
+                if context
+                else ""
+            )
             sender.set_card(context.model if context else None, label)
 
     def show_feed_dialog(self) -> None:

@@ -1,7 +1,9 @@
 """The manual inside the application: one window, opened at a section, with a find field.
 
-The text is ``compass_gui/resources/manual/manual.html``, shipped inside the
-package (so an installed wheel has it too) and read with importlib.resources.
+The text is ``compass_gui/resources/manual/manual.html`` (English) and
+``manual.<code>.html`` for every other language, with the same sections,
+shipped inside the package (so an installed wheel has them too) and read with
+importlib.resources; the manual is in the language installed.
 It sets no colours of its own: the palette in use (day, dusk, night) colours
 it, and the page is set again when the palette changes, because QTextBrowser
 fixes the colour of links when the HTML is read.
@@ -35,7 +37,17 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-__all__ = ["SECTIONS", "ManualWindow", "help_section", "manual_html", "show_manual"]
+from compass_gui.ui.language import current_language
+
+__all__ = [
+    "SECTIONS",
+    "ManualWindow",
+    "help_section",
+    "manual_html",
+    "open_section",
+    "reload_manual",
+    "show_manual",
+]
 
 # The anchors other parts of the program open, in the order of the text.
 SECTIONS: tuple[str, ...] = (
@@ -76,14 +88,19 @@ SECTIONS: tuple[str, ...] = (
     "glossary",
 )
 
-_MANUAL = ("resources", "manual", "manual.html")
+_MANUAL = ("resources", "manual")
 
 _window: ManualWindow | None = None
 
 
-def manual_html() -> str:
-    """The manual's HTML, from the package (source tree or installed wheel alike)."""
-    return resources.files("compass_gui").joinpath(*_MANUAL).read_text(encoding="utf-8")
+def manual_html(language: str | None = None) -> str:
+    """The manual's HTML in ``language`` (default: the one installed; English if there is none)."""
+    code = language or current_language()
+    folder = resources.files("compass_gui").joinpath(*_MANUAL)
+    translated = folder.joinpath(f"manual.{code}.html")
+    if code != "en" and translated.is_file():
+        return translated.read_text(encoding="utf-8")
+    return folder.joinpath("manual.html").read_text(encoding="utf-8")
 
 
 def help_section(kind: str, page: str) -> str:
@@ -181,7 +198,9 @@ class ManualWindow(QDialog):
         layout.addLayout(find_row)
         layout.addWidget(splitter, 1)
 
-        self._html = manual_html()
+        self.language = current_language()
+        self.section = SECTIONS[0]
+        self._html = manual_html(self.language)
         self._rendered_for: tuple[str, str] | None = None
         self._render()
         self._fill_contents()
@@ -269,6 +288,7 @@ class ManualWindow(QDialog):
         cursor.setPosition(anchors.get(section, 0))
         self.browser.setTextCursor(cursor)
         self._select_in_contents(section)
+        self.section = section
         return section
 
     def _select_in_contents(self, section: str) -> None:
@@ -357,6 +377,29 @@ class ManualWindow(QDialog):
             super().keyPressEvent(event)
 
 
+def open_section() -> str | None:
+    """The section the manual shows if its window is open, else None."""
+    window = _window
+    if window is None or not shiboken6.isValid(window) or not window.isVisible():
+        return None
+    return window.section
+
+
+def reload_manual(section: str | None) -> ManualWindow | None:
+    """After a language switch: the open manual again, in the new language, at ``section``."""
+    global _window
+    old = _window
+    if old is None or not shiboken6.isValid(old):
+        return None
+    geometry = old.saveGeometry()
+    old.hide()
+    old.deleteLater()
+    _window = None
+    window = show_manual(None, section)
+    window.restoreGeometry(geometry)
+    return window
+
+
 def show_manual(parent: QWidget | None, section: str | None = None) -> ManualWindow:
     """Show the manual at ``section`` (the overview if it is unknown or None); one window per application.
 
@@ -367,6 +410,10 @@ def show_manual(parent: QWidget | None, section: str | None = None) -> ManualWin
     """
     global _window
     window = _window
+    if window is not None and shiboken6.isValid(window) and window.language != current_language():
+        window.hide()
+        window.deleteLater()  # built in another language; a new one in this one
+        window = None
     if window is None or not shiboken6.isValid(window):
         window = _window = ManualWindow()
         if parent is not None:

@@ -23,7 +23,8 @@ from PySide6.QtCore import QCoreApplication, QObject, Qt, QTimer, Signal, Slot
 from PySide6.QtNetwork import QAbstractSocket, QHostAddress, QUdpSocket
 
 from compass_gui.core import nmea
-from compass_gui.core.errors import InputError
+from compass_gui.core.errors import InputError, error_text
+from compass_gui.core.i18n import format_text
 from compass_gui.core.nmea import HeadingFix, NmeaError, PositionFix, TimeFix
 from compass_gui.core.settings import (
     FEED_SEND,
@@ -110,8 +111,13 @@ class HeadingFeed(QObject):
         self.stop()
         host = QHostAddress(address)
         if host.isNull() or not 1 <= port <= 65535:
-            self._say(self.tr("cannot listen: {address} port {port} is not an address and port")
-                      .format(address=address, port=port))  # fmt: skip
+            self._say(
+                format_text(
+                    self.tr("cannot listen: {address} port {port} is not an address and port"),
+                    address=address,
+                    port=port,
+                )
+            )
             return False
         group = host if host.isMulticast() else None
         socket = QUdpSocket(self)
@@ -119,16 +125,20 @@ class HeadingFeed(QObject):
         bound_to = QHostAddress(QHostAddress.SpecialAddress.AnyIPv4) if group else host
         if not socket.bind(bound_to, port, mode):
             self._say(
-                self.tr("cannot listen on UDP {port}: {why}").format(
-                    port=port, why=socket.errorString()
+                format_text(
+                    self.tr("cannot listen on UDP {port}: {why}"),
+                    port=port,
+                    why=socket.errorString(),
                 )
             )
             socket.deleteLater()
             return False
         if group is not None and not socket.joinMulticastGroup(group):
             self._say(
-                self.tr("cannot join the multicast group {group}: {why}").format(
-                    group=address, why=socket.errorString()
+                format_text(
+                    self.tr("cannot join the multicast group {group}: {why}"),
+                    group=address,
+                    why=socket.errorString(),
                 )
             )
             socket.deleteLater()
@@ -150,7 +160,7 @@ class HeadingFeed(QObject):
             daemon=True,  # a serial read never holds the application open
         )
         self._stop_reading, self._reader = stop, reader
-        self._begin(self.tr("serial {port} at {baud} baud").format(port=port, baud=baud))
+        self._begin(format_text(self.tr("serial {port} at {baud} baud"), port=port, baud=baud))
         reader.start()
 
     def stop(self) -> None:
@@ -210,7 +220,12 @@ class HeadingFeed(QObject):
                 if fix.kind == "true" and fix.talker == nmea.COMPUTED_TALKER:
                     # a true heading computed from a magnetic compass (perhaps our own, sent
                     # back): never a gyro's, never the reference a deviation is found from
-                    self._receiving(f"{fix.talker}{fix.sentence} (computed, not used)")
+                    self._receiving(
+                        format_text(
+                            self.tr("{sentence} (computed, not used)"),
+                            sentence=fix.talker + fix.sentence,
+                        )
+                    )
                     continue
                 self._headings[fix.kind] = fix
                 self._receiving(fix.talker + fix.sentence)
@@ -236,7 +251,7 @@ class HeadingFeed(QObject):
         self._silence_reported = 0.0
         self._seen = set()
         self._watchdog.start()
-        self._say(self.tr("listening on {source}").format(source=source))
+        self._say(format_text(self.tr("listening on {source}"), source=source))
 
     def _say(self, text: str) -> None:
         self.status_text = text
@@ -249,15 +264,20 @@ class HeadingFeed(QObject):
         self._seen.add(sentence)
         self._silence_reported = 0.0
         self._say(
-            self.tr("receiving {sentences} on {source}").format(
-                sentences=", ".join(sorted(self._seen)), source=self._source
+            format_text(
+                self.tr("receiving {sentences} on {source}"),
+                sentences=", ".join(sorted(self._seen)),
+                source=self._source,
             )
         )
 
     def _problem(self, error: NmeaError, origin: str) -> None:
         self.problems += 1
-        text = self.tr("{why} — {sentence} from {origin}").format(
-            why=error.message, sentence=error.sentence, origin=origin
+        text = format_text(
+            self.tr("{why} — {sentence} from {origin}"),
+            why=error.translated_message(),
+            sentence=error.sentence,
+            origin=origin,
         )
         now = time.monotonic()
         last, when = self._last_problem
@@ -276,8 +296,10 @@ class HeadingFeed(QObject):
         if step >= NO_DATA_S and step > self._silence_reported:
             self._silence_reported = step
             self._say(
-                self.tr("no data for {seconds:.0f} s on {source}").format(
-                    seconds=step, source=self._source
+                format_text(
+                    self.tr("no data for {seconds:.0f} s on {source}"),
+                    seconds=step,
+                    source=self._source,
                 )
             )
 
@@ -308,7 +330,11 @@ class HeadingFeed(QObject):
         except (serial.SerialException, ValueError, OSError) as error:
             self._serial_state.emit(
                 generation,
-                self.tr("cannot open the serial port {port}: {why}").format(port=port, why=error),
+                format_text(
+                    self.tr("cannot open the serial port {port}: {why}"),
+                    port=port,
+                    why=error_text(error),
+                ),
             )
             return
         pending = b""
@@ -319,8 +345,10 @@ class HeadingFeed(QObject):
                 except (serial.SerialException, OSError) as error:
                     self._serial_state.emit(
                         generation,
-                        self.tr("the serial port {port} failed: {why}").format(
-                            port=port, why=error
+                        format_text(
+                            self.tr("the serial port {port} failed: {why}"),
+                            port=port,
+                            why=error_text(error),
                         ),
                     )
                     return
@@ -373,12 +401,22 @@ class HeadingSender(QObject):
     def start(self, address: str, port: int) -> bool:
         host = QHostAddress(address)
         if host.isNull():
-            self._say(f"cannot send: {address!r} is not an IP address")
+            self._say(
+                format_text(
+                    self.tr("cannot send: {address!r} is not an IP address"), address=address
+                )
+            )
             return False
         self.stop()
         self.address, self.port = host, port
         self.socket = QUdpSocket(self)
-        self._say(f"sending HDT to {address}:{port}, from HDG through the card")
+        self._say(
+            format_text(
+                self.tr("sending HDT to {address}:{port}, from HDG through the card"),
+                address=address,
+                port=port,
+            )
+        )
         return True
 
     def stop(self) -> None:
@@ -386,7 +424,7 @@ class HeadingSender(QObject):
             self.socket.close()
             self.socket.deleteLater()
             self.socket = None
-            self._say("not sending")
+            self._say(self.tr("not sending"))
 
     def _say(self, text: str) -> None:
         if text != self.status_text:
@@ -398,19 +436,27 @@ class HeadingSender(QObject):
         if self.socket is None or fix.kind != "magnetic":
             return
         if self.model is None:
-            self._say("not sending: no card is shown in the window (select the compass's card)")
+            self._say(
+                self.tr("not sending: no card is shown in the window (select the compass's card)")
+            )
             return
         try:
             variation = None if fix.variation_deg is not None else self._model_variation()
             heading = nmea.true_from_compass(fix, self.model, variation)
         except InputError as error:  # an HDM, no variation anywhere, a position outside the model
-            self._say(f"not sending: {error}")
+            self._say(format_text(self.tr("not sending: {reason}"), reason=error_text(error)))
             return
         sentence = nmea.hdt_sentence(heading, nmea.COMPUTED_TALKER)
         self.socket.writeDatagram(sentence.encode("ascii"), self.address, self.port)
         self.sent += 1
         self.last_sentence = sentence.strip()
-        self._say(f"sent {self.last_sentence} (card: {self.card_label or 'the card shown'})")
+        self._say(
+            format_text(
+                self.tr("sent {sentence} (card: {card})"),
+                sentence=self.last_sentence,
+                card=self.card_label or self.tr("the card shown"),
+            )
+        )
 
     def _model_variation(self) -> float | None:
         """The World Magnetic Model's declination at the feed's position and date, if it has one."""

@@ -10,22 +10,25 @@ quarter of a second): the views reach it through
 from __future__ import annotations
 
 import datetime as dt
+import math
 from collections.abc import Sequence
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import QCoreApplication, Qt
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt
 from PySide6.QtGui import QColor, QFont
 
 from compass_gui.core.accuracy import UpdateErrors
 from compass_gui.core.book import BookEstimate
 from compass_gui.core.history import CardHistory
+from compass_gui.core.i18n import decimal_separator, number
 from compass_gui.core.model import DeviationModel
 from compass_gui.core.records import CompassCheck, IssuedCard
 from compass_gui.core.swing import Observation
 from compass_gui.ui.palettes import Colours, PaletteManager
 
 __all__ = [
+    "DecimalAxis",
     "DeviationPlot",
     "ErrorPlot",
     "HistoryPlot",
@@ -35,6 +38,8 @@ __all__ = [
 ]
 
 pg.setConfigOptions(antialias=True)
+# pyqtgraph's own word on a plot (its scene's context menu), translated in pyqtgraph's context
+QT_TRANSLATE_NOOP("GraphicsScene", "Export...")
 _CURVE_HEADINGS = np.arange(0.0, 360.5, 1.0)
 _HEADING_TICKS = [[(h, f"{h % 360:03d}") for h in range(0, 361, 45)]]
 
@@ -42,6 +47,26 @@ _HEADING_TICKS = [[(h, f"{h % 360:03d}") for h in range(0, 361, 45)]]
 def timestamp(day: dt.date) -> float:
     """Seconds since the epoch at noon of the day (DST never moves a card to another day)."""
     return dt.datetime.combine(day, dt.time(12, 0)).timestamp()
+
+
+class DecimalAxis(pg.AxisItem):
+    """An axis whose tick labels have the language's decimal separator (3,5 in Russian and Polish).
+
+    With the decimal point (English) it is pyqtgraph's own axis: nothing more is done.
+    """
+
+    def tickStrings(self, values: list[float], scale: float, spacing: float) -> list[str]:  # noqa: N802 - pyqtgraph's name
+        if self.logMode or decimal_separator() == ".":
+            return super().tickStrings(values, scale, spacing)
+        places = max(0, math.ceil(-math.log10(spacing * scale)))
+        strings = []
+        for value in values:
+            shown = value * scale
+            if abs(shown) < 0.001 or abs(shown) >= 10000:
+                strings.append(number(shown, "g"))
+            else:
+                strings.append(number(shown, f".{places}f"))
+        return strings
 
 
 def colour_legend(legend: pg.LegendItem | None, colour: str) -> None:
@@ -71,7 +96,8 @@ class DeviationPlot(pg.PlotWidget):
     """δ against compass heading from the exact model, with the observed points and their residuals."""
 
     def __init__(self, palettes: PaletteManager, parent: object = None) -> None:
-        super().__init__(parent, enableMenu=False)  # no menu: not even built (9 ms a plot)
+        # no menu: not even built (9 ms a plot)
+        super().__init__(parent, enableMenu=False, axisItems={"left": DecimalAxis("left")})
         self._palettes = palettes
         self._model: DeviationModel | None = None
         self._second: DeviationModel | None = None
@@ -208,7 +234,10 @@ class HistoryPlot(pg.GraphicsLayoutWidget):
         self._palettes = palettes
         self._history: CardHistory | None = None
         self.coefficients = self.addPlot(
-            row=0, col=0, axisItems={"bottom": pg.DateAxisItem()}, enableMenu=False
+            row=0,
+            col=0,
+            axisItems={"bottom": pg.DateAxisItem(), "left": DecimalAxis("left")},
+            enableMenu=False,
         )
         no_si_prefix(self.coefficients)
         self.coefficients.setLabel(
@@ -216,7 +245,10 @@ class HistoryPlot(pg.GraphicsLayoutWidget):
         )
         self.coefficients.addLegend(offset=(10, 10))
         self.lam = self.addPlot(
-            row=1, col=0, axisItems={"bottom": pg.DateAxisItem()}, enableMenu=False
+            row=1,
+            col=0,
+            axisItems={"bottom": pg.DateAxisItem(), "left": DecimalAxis("left")},
+            enableMenu=False,
         )
         no_si_prefix(self.lam)
         self.lam.setLabel("left", "λ")
@@ -400,8 +432,8 @@ class HistoryPlot(pg.GraphicsLayoutWidget):
             self.old_region.setRegion((timestamp(limit), today))
             self.old_region.show()
             self.age_label.setText(
-                QCoreApplication.translate("plots", "card {days} days old").format(
-                    days=history.age_days
+                QCoreApplication.translate(
+                    "plots", "card %n day(s) old", None, history.age_days or 0
                 )
             )
         else:
@@ -420,7 +452,7 @@ class ErrorPlot(pg.PlotWidget):
     """m_B and m_C of a single-heading update against its compass heading, best and worst marked."""
 
     def __init__(self, palettes: PaletteManager, parent: object = None) -> None:
-        super().__init__(parent, enableMenu=False)
+        super().__init__(parent, enableMenu=False, axisItems={"left": DecimalAxis("left")})
         self._palettes = palettes
         self._analytic: UpdateErrors | None = None
         self._simulated: UpdateErrors | None = None
@@ -439,14 +471,21 @@ class ErrorPlot(pg.PlotWidget):
         item.setMenuEnabled(False)
         item.hideButtons()
         self.legend = item.addLegend(offset=(-10, 10))
-        tr = QCoreApplication.translate
-        self.curve_b = item.plot([], [], name=tr("AccuracyView", "expected error of B"))
-        self.curve_c = item.plot([], [], name=tr("AccuracyView", "expected error of C"))
+        self.curve_b = item.plot(
+            [], [], name=QCoreApplication.translate("AccuracyView", "expected error of B")
+        )
+        self.curve_c = item.plot(
+            [], [], name=QCoreApplication.translate("AccuracyView", "expected error of C")
+        )
         self.mc_b = pg.ScatterPlotItem(
-            size=7, symbol="o", name=tr("AccuracyView", "error of B, simulated")
+            size=7,
+            symbol="o",
+            name=QCoreApplication.translate("AccuracyView", "error of B, simulated"),
         )
         self.mc_c = pg.ScatterPlotItem(
-            size=7, symbol="s", name=tr("AccuracyView", "error of C, simulated")
+            size=7,
+            symbol="s",
+            name=QCoreApplication.translate("AccuracyView", "error of C, simulated"),
         )
         item.addItem(self.mc_b)
         item.addItem(self.mc_c)

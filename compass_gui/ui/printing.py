@@ -13,7 +13,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
-from PySide6.QtCore import QByteArray, QObject, QRectF, QTimer, Signal
+from PySide6.QtCore import QByteArray, QCoreApplication, QObject, QRectF, QTimer, Signal
 from PySide6.QtGui import QPageLayout, QPageSize, QPainter
 from PySide6.QtPrintSupport import QPrinter, QPrintPreviewDialog
 from PySide6.QtSvg import QSvgRenderer
@@ -44,7 +44,7 @@ def paint_pages(printer: QPrinter, pages: Sequence[bytes]) -> None:
     """Paint SVG pages on a printer (or the preview's printer), one sheet each."""
     painter = QPainter()
     if not painter.begin(printer):
-        raise OSError("the printer could not be opened")
+        raise OSError(QCoreApplication.translate("Printing", "the printer could not be opened"))
     try:
         for index, svg in enumerate(pages):
             if index:

@@ -14,7 +14,7 @@ from typing import Any
 
 from PySide6.QtCore import QObject, QRunnable, QThreadPool, Signal, Slot
 
-from compass_gui.core.errors import CompassError
+from compass_gui.core.errors import CompassError, error_text
 
 __all__ = ["TaskRunner"]
 
@@ -38,10 +38,10 @@ class _Job(QRunnable):
         try:
             result = self.work(self.signals.progress.emit)
         except CompassError as error:  # bad input: the user is told, no traceback
-            self.signals.failed.emit(str(error))
+            self.signals.failed.emit(error_text(error))
         except Exception as error:  # reported to the user, not lost in a thread
             traceback.print_exc()
-            self.signals.failed.emit(str(error) or error.__class__.__name__)
+            self.signals.failed.emit(error_text(error) or error.__class__.__name__)
         else:
             self.signals.done.emit(result)
 

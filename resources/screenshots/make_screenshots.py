@@ -8,7 +8,11 @@ Runs offscreen when there is no display; under Xvfb it uses the X server.
 
     uv run python resources/screenshots/make_screenshots.py --main-only
 
-makes only the main window's (not the printed pages and the wizards).
+makes only the main window's (not the printed pages and the wizards), and
+
+    uv run python resources/screenshots/make_screenshots.py --languages
+
+only those in Russian and Polish (the main window, the update wizard, the printed card).
 """
 
 from __future__ import annotations
@@ -86,35 +90,18 @@ def printed_pages(window, folder: Path) -> list[Path]:  # type: ignore[no-untype
     return shots
 
 
-def wizard_screenshots(window) -> list[Path]:  # type: ignore[no-untyped-def]
-    """Key pages of the three wizards, filled with readings of a simulated ship."""
+def storm_update(  # type: ignore[no-untyped-def]
+    log, observer: str = "Second officer", place: str = "Leading line 070°, outer port"
+):
+    """The single-heading update of the demonstration compass after a storm, at its observation."""
     import math
 
     import numpy as np
 
-    from compass_gui.core import Ship
-    from compass_gui.core.records import Compass, MagnetSet, Vessel
     from compass_gui.survey.demo import demo_ship
     from compass_gui.survey.entries import ObservationEntry
-    from compass_gui.survey.full import AIRY_SEQUENCE, CHECKLIST, FullCompensationFlow
-    from compass_gui.survey.shielding_flow import LambdaFlow
     from compass_gui.survey.update import UpdateFlow
-    from compass_gui.ui.wizards import WIZARDS
 
-    log = window.workspace.log
-    shots: list[Path] = []
-
-    def grab(flow, name: str) -> None:  # type: ignore[no-untyped-def]
-        wizard = WIZARDS[flow.KIND](flow, window.palettes, window)
-        wizard.show()
-        settle(250)
-        path = HERE / f"{name}.png"
-        wizard.grab().save(str(path))
-        shots.append(path)
-        wizard.close()
-        settle(50)
-
-    # the single-heading update on the demonstration compass, after a storm
     demo_compass = [c for v in log.vessels() if v.demo for c in log.compasses(v.id)][0]
     ship = demo_ship()
     storm = ship.with_correctors(
@@ -122,8 +109,8 @@ def wizard_screenshots(window) -> list[Path]:  # type: ignore[no-untyped-def]
     )
     reading = storm.readings_by_compass(np.array([63.0]))
     flow = UpdateFlow.start(log, demo_compass.id)
-    flow.set_field("observer", "Second officer")
-    flow.set_field("place", "Leading line 070°, outer port")
+    flow.set_field("observer", observer)
+    flow.set_field("place", place)
     flow.leave("start")
     flow.set_field("shore_readings", f"{reading.shore_force:.1f} {reading.shore_force + 0.1:.1f}")
     flow.leave("shore")
@@ -141,6 +128,39 @@ def wizard_screenshots(window) -> list[Path]:  # type: ignore[no-untyped-def]
             },
         ),
     )
+    return flow
+
+
+def wizard_screenshots(window) -> list[Path]:  # type: ignore[no-untyped-def]
+    """Key pages of the three wizards, filled with readings of a simulated ship."""
+    import math
+
+    import numpy as np
+
+    from compass_gui.core import Ship
+    from compass_gui.core.records import Compass, MagnetSet, Vessel
+    from compass_gui.survey.demo import demo_ship
+    from compass_gui.survey.entries import ObservationEntry
+    from compass_gui.survey.full import AIRY_SEQUENCE, CHECKLIST, FullCompensationFlow
+    from compass_gui.survey.shielding_flow import LambdaFlow
+    from compass_gui.ui.wizards import WIZARDS
+
+    log = window.workspace.log
+    shots: list[Path] = []
+    demo_compass = [c for v in log.vessels() if v.demo for c in log.compasses(v.id)][0]
+
+    def grab(flow, name: str) -> None:  # type: ignore[no-untyped-def]
+        wizard = WIZARDS[flow.KIND](flow, window.palettes, window)
+        wizard.show()
+        settle(250)
+        path = HERE / f"{name}.png"
+        wizard.grab().save(str(path))
+        shots.append(path)
+        wizard.close()
+        settle(50)
+
+    # the single-heading update on the demonstration compass, after a storm
+    flow = storm_update(log)
     grab(flow, "wizard-update-observation")
     flow.leave("observation")
     grab(flow, "wizard-update-result")
@@ -353,6 +373,64 @@ def book_screenshots(window, shoot) -> None:  # type: ignore[no-untyped-def]
     window.resize(1400, 860)
 
 
+# who observed where, as an officer would type it in that language
+PEOPLE = {
+    "ru": ("Второй помощник", "Створ 070°, внешний рейд"),
+    "pl": ("II oficer", "Nabieżnik 070°, port zewnętrzny"),
+}
+
+
+def language_screenshots(code: str) -> list[Path]:
+    """The main window and the update wizard at 1280 × 720, and the printed card, in ``code``."""
+    import shutil
+    import subprocess
+
+    from compass_gui.report.card import card_print, render_card
+    from compass_gui.report.page import write_pdf
+    from compass_gui.ui.wizards import WIZARDS
+
+    shots = []
+    with tempfile.TemporaryDirectory() as folder:
+        window = build_window(Path(folder), language=code)
+        window.resize(1280, 720)
+        window.show()
+        settle(300)
+        wait_for_plots(window)
+        window.refresh(_cards(window)[0])  # the card in force: a single-heading update
+        settle()
+        path = HERE / f"lang-{code}-main.png"
+        window.grab().save(str(path))
+        shots.append(path)
+
+        flow = storm_update(window.workspace.log, *PEOPLE[code])
+        flow.leave("observation")
+        wizard = WIZARDS[flow.KIND](flow, window.palettes, window)
+        wizard.resize(1280, 720)
+        wizard.show()
+        settle(300)
+        path = HERE / f"lang-{code}-wizard-update.png"
+        wizard.grab().save(str(path))
+        shots.append(path)
+        wizard.close()
+        flow.abandon()
+
+        if shutil.which("pdftoppm") is not None:
+            log = window.workspace.log
+            compass = [c for v in log.vessels() if v.demo for c in log.compasses(v.id)][0]
+            card = log.cards(compass.id)[0]
+            pdf = Path(folder) / "card.pdf"
+            write_pdf([render_card(card_print(window.workspace.card_context(card.id)))], pdf)
+            name = f"lang-{code}-printed-card"
+            subprocess.run(
+                ["pdftoppm", "-r", "100", "-png", "-singlefile", str(pdf), str(HERE / name)],
+                check=True,
+            )
+            shots.append(HERE / f"{name}.png")
+        window.close()
+        window.workspace.log.close()
+    return shots
+
+
 def _cards(window) -> list:  # type: ignore[no-untyped-def]
     return [data for _, data in window.navigator.items() if data.kind == "card"]
 
@@ -361,6 +439,10 @@ def main() -> int:
     main_only = "--main-only" in sys.argv[1:]
     app = QApplication.instance() or QApplication(sys.argv[:1])
     app.setStyle("Fusion")
+    if "--languages" in sys.argv[1:]:
+        for path in [*language_screenshots("ru"), *language_screenshots("pl")]:
+            print(path.relative_to(HERE.parent.parent))
+        return 0
     with tempfile.TemporaryDirectory() as folder:
         window = build_window(Path(folder))
         window.resize(1400, 860)
@@ -399,6 +481,7 @@ def main() -> int:
         if not main_only:
             shots += printed_pages(window, Path(folder))
             shots += wizard_screenshots(window)
+            shots += language_screenshots("ru") + language_screenshots("pl")
         window.close()
         window.workspace.log.close()
     for path in shots:

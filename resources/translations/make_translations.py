@@ -4,6 +4,7 @@
     uv run python resources/translations/make_translations.py --release  # only build .qm
     uv run python resources/translations/make_translations.py --fill M.json …  # take translations
     uv run python resources/translations/make_translations.py --missing  # what is not translated
+    uv run python resources/translations/make_translations.py --reuse    # as elsewhere translated
 
 The sources are ``compass_gui/resources/i18n/compass_gui_{ru,pl,en}.ts``: Qt Linguist
 opens them. ``pyside6-lupdate`` finds every ``tr()``, ``translate()`` and
@@ -16,7 +17,8 @@ that nothing is left untranslated.
 
 A memory (``--fill``) is a JSON list of ``{"context", "source", "ru", "pl"}``
 (a numerus message gives a list of three forms, as Russian and Polish have);
-it fills what is unfinished in the .ts files, whatever line the text is on.
+it fills what is unfinished in the .ts files, whatever line the text is on (a text
+moved to another context takes its translation along).
 """
 
 from __future__ import annotations
@@ -147,8 +149,10 @@ def write_ts(tree: ET.ElementTree, path: Path) -> None:
 
 
 def english_forms(source: str) -> list[str]:
-    """The English singular and plural of a ``%n … (s)`` text."""
-    return [source.replace("(s)", ""), source.replace("(s)", "s")]
+    """The English singular and plural of a ``%n … (s)`` (or ``(es)``) text."""
+    from compass_gui.core.i18n import english_plural
+
+    return [english_plural(source, 1), english_plural(source, 2)]
 
 
 def problems(message: Message, forms: list[str], language: str) -> Iterator[str]:
@@ -179,10 +183,13 @@ def load_memory(paths: Iterable[Path]) -> dict[tuple[str, str], dict[str, object
 def fill(memory: dict[tuple[str, str], dict[str, object]]) -> list[str]:
     """Take the memory's translations into the .ts files; what could not be taken, in words."""
     said = []
+    by_source = {source: entry for (_, source), entry in memory.items()}
     for language in LANGUAGES:
         tree, messages = read_ts(ts_path(language))
         for message in messages:
-            entry = memory.get((message.context, message.source))
+            if message.finished:
+                continue
+            entry = memory.get((message.context, message.source)) or by_source.get(message.source)
             if entry is None or language not in entry:
                 continue
             value = entry[language]
@@ -203,6 +210,22 @@ def fill_english() -> None:
         if message.numerus:
             message.set(english_forms(message.source))
     write_ts(tree, path)
+
+
+def reuse() -> list[str]:
+    """Fill what is unfinished from the same English translated in another context; what was taken."""
+    taken = []
+    for language in LANGUAGES:
+        tree, messages = read_ts(ts_path(language))
+        done = {(m.source, m.numerus): m.forms() for m in messages if m.finished}
+        for message in messages:
+            forms = done.get((message.source, message.numerus))
+            if message.finished or forms is None or list(problems(message, forms, language)):
+                continue
+            message.set(forms)
+            taken.append(f"{language} {message.context}: {message.source!r}")
+        write_ts(tree, ts_path(language))
+    return taken
 
 
 def missing(language: str) -> list[Message]:
@@ -260,6 +283,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--fill", nargs="+", type=Path, metavar="MEMORY", help="take translations")
     parser.add_argument("--missing", action="store_true", help="list what is not translated")
     parser.add_argument(
+        "--reuse",
+        action="store_true",
+        help="translate an untranslated text as the same English is translated in another context",
+    )
+    parser.add_argument(
         "--check",
         nargs="+",
         type=Path,
@@ -281,6 +309,9 @@ def main(argv: list[str] | None = None) -> int:
     if args.fill:
         for line in fill(load_memory(args.fill)):
             print(line, file=sys.stderr)
+    if args.reuse:
+        for line in reuse():
+            print(f"reused: {line}")
     release()
     for language in LANGUAGES:
         left = len(missing(language))

@@ -378,7 +378,7 @@ def test_deflector_readings_without_lambda_are_left_out_with_a_warning() -> None
     e = estimate_from_checks(SHIP.coefficients(), None, checks)
     assert e.forces_used == 0
     assert e.warnings == (
-        "2 deflector reading(s) left out: the card has no λ; their deviations are used",
+        "2 deflector readings left out: the card has no λ; their deviations are used",
     )
     with_lambda = estimate_from_checks(SHIP.coefficients(), SHIP.lam, checks)
     assert with_lambda.forces_used == 2 and with_lambda.std_B_deg < e.std_B_deg

@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 
 from compass_gui.core import Ship
 from compass_gui.core.correctors import advice
@@ -42,3 +43,20 @@ def test_increasing_is_the_other_way_and_spheres_move_closer_to_reduce_d() -> No
     assert "reduce D by 1.0°" in advice("D", -1.0).describe()
     assert advice("B", 0.01).negligible
     assert math.isclose(advice("C", -2.5).change_deg, -2.5)
+
+
+@pytest.mark.parametrize("coefficient", ["B", "C", "D"])
+@pytest.mark.parametrize("change", [-1.25, 0.75])
+def test_the_advice_in_words_says_what_the_advice_holds(coefficient: str, change: float) -> None:
+    """Each sentence is written whole (for translation): it must say the advice's own directions."""
+    given = advice(coefficient, change)
+    text = given.describe()
+    assert text.startswith(("reduce" if change < 0 else "increase") + f" {coefficient} by ")
+    assert f"{abs(change):.1f}°" in text
+    if coefficient == "D":
+        assert given.spheres in text
+    else:
+        assert given.corrector in text
+        assert f"laid red end {given.strengthen} (raise" in text
+        assert f"those laid red end {given.weaken};" in text
+        assert ("lower" if change < 0 else "raise") + " its reading" in text

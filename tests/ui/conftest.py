@@ -8,12 +8,24 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
+import shiboken6
 from pytestqt.qtbot import QtBot
 
 from compass_gui.app import build_window
 from compass_gui.store.log import DATABASE_NAME
 from compass_gui.survey.workspace import open_workspace
+from compass_gui.ui import language
+from compass_gui.ui.language import install_language, latest_window
 from compass_gui.ui.main_window import MainWindow
+
+
+@pytest.fixture(autouse=True)
+def english(qapp: object) -> Iterator[None]:
+    """Every test starts in English (with its plural forms), and leaves English behind."""
+    install_language("en")
+    yield
+    install_language("en")
+    language._windows.clear()
 
 
 @pytest.fixture
@@ -42,9 +54,12 @@ def window(
     main.show()
     qtbot.waitExposed(main)
     yield main
-    main.tasks.wait()
-    main.close()
-    main.workspace.log.close()
+    workspace = main.workspace
+    for shown in {latest_window(main), main}:
+        if shiboken6.isValid(shown):  # a language switch deleted the window it replaced
+            shown.tasks.wait()
+            shown.close()
+    workspace.log.close()
 
 
 @pytest.fixture

@@ -16,6 +16,7 @@ from compass_gui.app import build_window
 from compass_gui.core import Ship
 from compass_gui.core.records import Card, Compass, Vessel
 from compass_gui.survey.full import AIRY_SEQUENCE
+from compass_gui.ui.language import current_language
 from compass_gui.ui.main_window import MainWindow
 from compass_gui.ui.navigator import NavigatorItem
 from compass_gui.ui.wizards.common import EntryEditor, FlowWizard
@@ -271,9 +272,11 @@ def _uncompensated() -> Ship:
 
 
 def _airy_steps(qtbot: QtBot, page: QWidget, ship: Ship, steps: range) -> Ship:
+    english = current_language() == "en"  # the walk goes through the translated wizards too
     for index in steps:
         step = AIRY_SEQUENCE[index]
-        assert f"magnetic {step.magnetic_deg:03.0f}°" in page.step_label.text()
+        heading = f"{step.magnetic_deg:03.0f}°"
+        assert (f"magnetic {heading}" if english else heading) in page.step_label.text()
         r = ship.readings_by_magnetic(np.array([step.magnetic_deg]))
         _fill(
             qtbot,
@@ -284,7 +287,7 @@ def _airy_steps(qtbot: QtBot, page: QWidget, ship: Ship, steps: range) -> Ship:
         qtbot.mouseClick(page.observe_button, Qt.MouseButton.LeftButton)
         assert page.position_box.isVisible()
         instruction = page.flow.pending_instruction()
-        assert "until the compass reads" in page.instruction.text()
+        assert not english or "until the compass reads" in page.instruction.text()
         wanted = step.magnetic_deg - instruction.target_compass_deg
         ship = ship.turn_corrector_until(
             step.coefficient, step.magnetic_deg, (wanted + 180) % 360 - 180

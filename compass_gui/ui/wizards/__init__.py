@@ -4,9 +4,10 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from PySide6.QtCore import Qt
+from PySide6.QtCore import QCoreApplication, Qt
 from PySide6.QtWidgets import QMessageBox, QWidget
 
+from compass_gui.core.errors import error_text
 from compass_gui.survey.update import UpdateFlow
 from compass_gui.survey.workspace import FlowError, RecordNotFoundError, StoreError, Workspace
 from compass_gui.ui.palettes import PaletteManager
@@ -54,8 +55,8 @@ def open_wizard(
             plain_message(
                 parent,
                 QMessageBox.Icon.Information,
-                parent.tr("Cannot resume"),
-                str(error).capitalize() + ".",
+                QCoreApplication.translate("FlowWizard", "Cannot resume"),
+                error_text(error).capitalize() + ".",
             )
             return None
     unfinished = workspace.unfinished_survey(kind, compass_id) if flow is None else None
@@ -64,16 +65,25 @@ def open_wizard(
         box = message_box(
             parent,
             QMessageBox.Icon.Question,
-            parent.tr("Unfinished survey"),
-            parent.tr(
-                "An unfinished survey of {date} was found ({count} observations recorded)."
-            ).format(date=survey.started.strftime("%Y-%m-%d %H:%M"), count=count),
-            parent.tr(
-                "Resume it where you were, or start anew (the unfinished one is kept in the log, marked abandoned)?"
+            QCoreApplication.translate("FlowWizard", "Unfinished survey"),
+            QCoreApplication.translate(
+                "FlowWizard",
+                "An unfinished survey of {date} was found (%n observation(s) recorded).",
+                None,
+                count,
+            ).format(date=survey.started.strftime("%Y-%m-%d %H:%M")),
+            QCoreApplication.translate(
+                "FlowWizard",
+                "Resume it where you were, or start anew (the unfinished one is kept in the log, marked abandoned)?",
             ),
         )
-        go_on = box.addButton(parent.tr("&Resume"), QMessageBox.ButtonRole.AcceptRole)
-        anew = box.addButton(parent.tr("Start &anew"), QMessageBox.ButtonRole.DestructiveRole)
+        go_on = box.addButton(
+            QCoreApplication.translate("FlowWizard", "&Resume"), QMessageBox.ButtonRole.AcceptRole
+        )
+        anew = box.addButton(
+            QCoreApplication.translate("FlowWizard", "Start &anew"),
+            QMessageBox.ButtonRole.DestructiveRole,
+        )
         box.addButton(QMessageBox.StandardButton.Cancel)
         box.setDefaultButton(go_on)
         box.exec()
@@ -90,8 +100,8 @@ def open_wizard(
             plain_message(
                 parent,
                 QMessageBox.Icon.Information,
-                parent.tr("Cannot start"),
-                str(error).capitalize() + ".",
+                QCoreApplication.translate("FlowWizard", "Cannot start"),
+                error_text(error).capitalize() + ".",
             )
             return None
         if (

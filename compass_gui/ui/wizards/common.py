@@ -40,7 +40,8 @@ from PySide6.QtWidgets import (
 )
 
 from compass_gui.core.angles import GYRO_ERROR_CONVENTION, format_heading
-from compass_gui.core.errors import CompassError, InputError
+from compass_gui.core.errors import CompassError, InputError, error_text
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP, format_text
 from compass_gui.core.position import Position, format_position, format_utc
 from compass_gui.core.records import LogObservation
 from compass_gui.survey.entries import (
@@ -71,26 +72,44 @@ __all__ = [
     "ObservationList",
     "enter_records",
     "field_here_text",
+    "field_name",
     "fresh_position",
     "heading_feed",
     "label",
     "observer_form",
     "result_table",
+    "source_name",
 ]
 
+# the examples in the empty fields, marked here and translated where shown (see ``example``)
 EXAMPLES = {
-    "compass": "063 or 063.5",
-    "deviation": "1.5E, -2, 1°30'W",
+    "compass": QT_TRANSLATE_NOOP("EntryEditor", "063 or 063.5"),
+    "deviation": QT_TRANSLATE_NOOP("EntryEditor", "1.5E, -2, 1°30'W"),
     "true_bearing": "123.4",
-    "variation": "3.5E or -2",
+    "variation": QT_TRANSLATE_NOOP("EntryEditor", "3.5E or -2"),
     "compass_bearing": "121.0",
     "gyro_heading": "090.5",
-    "gyro_error": "0.4 low, 0.4H, +0.4",
+    "gyro_error": QT_TRANSLATE_NOOP("EntryEditor", "0.4 low, 0.4H, +0.4"),
     "true_heading": "089.8",
-    "readings": "41.2 41.5 41.3",
+    "readings": QT_TRANSLATE_NOOP("EntryEditor", "41.2 41.5 41.3"),
     "position": "53°25.8'N 014°33.0'E",
-    "time": "now (F5)",
+    "time": QT_TRANSLATE_NOOP("EntryEditor", "now (F5)"),
 }
+
+
+def example(name: str) -> str:
+    """The example shown in an empty field, in the user's language."""
+    return QCoreApplication.translate("EntryEditor", EXAMPLES[name])
+
+
+def source_name(source: str) -> str:
+    """What a deviation's source is called on screen ("leading line (transit)")."""
+    return QCoreApplication.translate("Entries", SOURCE_LABELS.get(source, source))
+
+
+def field_name(name: str) -> str:
+    """What an entry field is called on screen ("compass heading")."""
+    return QCoreApplication.translate("Entries", FIELD_LABELS.get(name, name))
 
 
 # The smallest screen the wizards are made for (a bridge laptop, logical pixels), and the rows
@@ -181,10 +200,10 @@ def fresh_position(feed: FeedLike | None) -> Position | None:
 
 
 _WHERE = {
-    "typed": "the position typed",
-    "survey": "the survey's position",
-    "observation": "the last observation's position",
-    "feed": "the feed's position",
+    "typed": QT_TRANSLATE_NOOP("FlowPage", "the position typed"),
+    "survey": QT_TRANSLATE_NOOP("FlowPage", "the survey's position"),
+    "observation": QT_TRANSLATE_NOOP("FlowPage", "the last observation's position"),
+    "feed": QT_TRANSLATE_NOOP("FlowPage", "the feed's position"),
 }
 
 
@@ -193,9 +212,14 @@ def field_here_text(flow: SurveyFlow) -> str:
     here = flow.field_here(fresh_position(heading_feed()))
     if here is None:
         return ""
-    text = QCoreApplication.translate(
-        "FlowPage", "{h}, at {where}: a sanity check of the shore reading"
-    ).format(h=here.describe(), where=_WHERE.get(here.where, here.where))
+    where = _WHERE.get(here.where)
+    text = format_text(
+        QCoreApplication.translate(
+            "FlowPage", "{h}, at {where}: a sanity check of the shore reading"
+        ),
+        h=here.describe(),
+        where=QCoreApplication.translate("FlowPage", where) if where else here.where,
+    )
     return text + "".join(f"\n⚠ {w}" for w in here.warnings)
 
 
@@ -205,7 +229,9 @@ FEED_HEADINGS: dict[str, Literal["true", "magnetic"]] = {
     "gyro_heading": "true",
     "true_heading": "true",
 }
-NO_FRESH_HEADING = "no fresh heading from the feed"
+NO_FRESH_HEADING = QT_TRANSLATE_NOOP("EntryEditor", "no fresh heading from the feed")
+# the sign convention beside the gyro error, as compass_gui.core.angles words it (marked here)
+_GYRO_CONVENTION = QT_TRANSLATE_NOOP("EntryEditor", "gyro reads low → add")
 
 
 class _KeyFilter(QObject):
@@ -331,7 +357,9 @@ class EntryEditor(QWidget):
             row: QWidget = edit
             if name == "gyro_error":
                 # the sign convention beside the field: a tired officer must not have to recall it
-                self.gyro_convention = label(self.tr(GYRO_ERROR_CONVENTION), wrap=False)
+                self.gyro_convention = label(
+                    QCoreApplication.translate("EntryEditor", GYRO_ERROR_CONVENTION), wrap=False
+                )
                 self.gyro_convention.setObjectName("gyroConvention")
                 row = _beside(edit, self.gyro_convention)
                 edit.setToolTip(
@@ -386,14 +414,14 @@ class EntryEditor(QWidget):
     def _edit(self, name: str, readings_optional: bool) -> QLineEdit:
         edit = QLineEdit()
         edit.setObjectName(name)
-        edit.setPlaceholderText(EXAMPLES[name])
-        tip = FIELD_LABELS.get(name, name)
+        edit.setPlaceholderText(example(name))
+        tip = field_name(name)
         if name == "readings":
-            tip += (
-                self.tr(" — several may be given, separated by spaces (optional)")
+            tip = (
+                self.tr("{field} — several may be given, separated by spaces (optional)")
                 if readings_optional
-                else self.tr(" — several may be given, separated by spaces")
-            )
+                else self.tr("{field} — several may be given, separated by spaces")
+            ).format(field=tip)
         elif name == "time":
             tip = self.tr(
                 "time of the observation, UTC (14:05, 14:05:30, 2026-12-14 14:05Z); a local time "
@@ -544,7 +572,7 @@ class EntryEditor(QWidget):
             self.show_feed()
             note = self.feed_notes.get(name)
             if note is not None and _feed_on(self.feed):
-                note.setText(self.tr(NO_FRESH_HEADING))
+                note.setText(QCoreApplication.translate("EntryEditor", NO_FRESH_HEADING))
                 note.setVisible(True)
             return
         edit = self.edits[name]
@@ -568,13 +596,17 @@ class EntryEditor(QWidget):
                         .strip()
                     )
                 elif name != "compass" or self._seen_magnetic:
-                    text = self.tr(NO_FRESH_HEADING)
+                    text = QCoreApplication.translate("EntryEditor", NO_FRESH_HEADING)
             if note.text() != text:
                 note.setText(text)
             note.setVisible(bool(text))
         position = self.edits.get("position")
         if position is not None:
-            hint = EXAMPLES["position"] + (self.tr(" (F5: the feed's)") if on else "")
+            hint = (
+                self.tr("{example} (F5: the feed's)").format(example=EXAMPLES["position"])
+                if on
+                else EXAMPLES["position"]
+            )
             if position.placeholderText() != hint:
                 position.setPlaceholderText(hint)
 
@@ -614,7 +646,7 @@ class EntryEditor(QWidget):
         placeholder = (
             self.tr("{value} (model) — Ctrl+M").format(value=advice.text)
             if advice is not None
-            else EXAMPLES["variation"]
+            else example("variation")
         )
         if edit.placeholderText() != placeholder:
             edit.setPlaceholderText(placeholder)
@@ -634,20 +666,20 @@ class EntryEditor(QWidget):
         info = []
         if readings is not None and len(readings.values) > 1:
             info.append(
-                self.tr("Deflector: mean of {n} readings {mean:.2f}, spread {spread:.2f}").format(
-                    n=len(readings.values), mean=readings.mean, spread=readings.spread or 0.0
+                format_text(
+                    self.tr("Deflector: mean of {n} readings {mean:.2f}, spread {spread:.2f}"),
+                    n=len(readings.values),
+                    mean=readings.mean,
+                    spread=readings.spread or 0.0,
                 )
             )
         if check.azimuth is not None:
             notes = azimuth_notes(check.azimuth)
             when = format_utc(check.observed) if check.observed is not None else ""
             if when and not self.edits["time"].text():
-                notes = (
-                    self.tr(
-                        "for now, {when} (type the time of the bearing if it was earlier); "
-                    ).format(when=when)
-                    + notes
-                )
+                notes = self.tr(
+                    "for now, {when} (type the time of the bearing if it was earlier); {notes}"
+                ).format(when=when, notes=notes)
             info.append(notes)
         self.info.setText("\n".join(info))
         self.warning.setText(("⚠ " + check.warning) if check.warning else "")
@@ -809,10 +841,10 @@ class FlowPage(QWizardPage):
         try:
             self.flow.leave(self.page_name)
         except InputError as error:
-            self.problem.setText(error.message)
+            self.problem.setText(error.translated_message())
             return False
         except (CompassError, StoreError) as error:  # a reading that fits no compass, a full disk
-            self.problem.setText(str(error))
+            self.problem.setText(error_text(error))
             return False
         return True
 
@@ -826,28 +858,29 @@ class ConditionsBox(QGroupBox):
     """The card's conditions (where the swing was made, the field there, circuits, changeable errors), kept as typed."""
 
     def __init__(self, page: FlowPage) -> None:
-        super().__init__(page.tr("Conditions printed on the card"))
+        super().__init__()
+        self.setTitle(self.tr("Conditions printed on the card"))
         flow = page.flow
         titles = {
-            "position": page.tr("&Position:"),
-            "field_h": page.tr("&H (µT):"),
-            "field_z": page.tr("&Z (µT):"),
-            "dip": page.tr("or d&ip (°):"),
-            "circuits": page.tr("&Circuits:"),
-            "remarks": page.tr("Re&marks:"),
+            "position": self.tr("&Position:"),
+            "field_h": self.tr("&H (µT):"),
+            "field_z": self.tr("&Z (µT):"),
+            "dip": self.tr("or d&ip (°):"),
+            "circuits": self.tr("&Circuits:"),
+            "remarks": self.tr("Re&marks:"),
         }
         hints = {
-            "position": page.tr("where the swing was made, e.g. 54°22'N 018°40'E, Gdańsk Bay"),
-            "field_h": page.tr("e.g. 18.5"),
-            "field_z": page.tr("e.g. 47.2"),
-            "dip": page.tr("e.g. 68.5"),
-            "circuits": page.tr("degaussing and electrical circuits, e.g. degaussing off"),
-            "remarks": page.tr("changeable errors: movable gear, cargo, heel"),
+            "position": self.tr("where the swing was made, e.g. 54°22'N 018°40'E, Gdańsk Bay"),
+            "field_h": self.tr("e.g. 18.5"),
+            "field_z": self.tr("e.g. 47.2"),
+            "dip": self.tr("e.g. 68.5"),
+            "circuits": self.tr("degaussing and electrical circuits, e.g. degaussing off"),
+            "remarks": self.tr("changeable errors: movable gear, cargo, heel"),
         }
         tips = {
-            "field_h": page.tr("horizontal intensity of the earth's field there, microtesla"),
-            "field_z": page.tr("vertical intensity there, microtesla, positive downwards"),
-            "dip": page.tr("magnetic dip there, degrees, positive downwards (instead of Z)"),
+            "field_h": self.tr("horizontal intensity of the earth's field there, microtesla"),
+            "field_z": self.tr("vertical intensity there, microtesla, positive downwards"),
+            "dip": self.tr("magnetic dip there, degrees, positive downwards (instead of Z)"),
         }
         self.edits: dict[str, QLineEdit] = {}
         grid = QGridLayout(self)
@@ -901,7 +934,7 @@ class FinishPage(FlowPage):
         try:
             self.summary.setText(self.summary_text())
         except CompassError as error:
-            self.summary.setText(escape(error))
+            self.summary.setText(escape(error_text(error)))
         super().initializePage()
 
 
@@ -914,7 +947,7 @@ def observer_form(page: FlowPage, *, who: str, place_hint: str = "") -> tuple[QL
     if place_hint:
         place.setPlaceholderText(place_hint)
     form.addRow(who, observer)
-    form.addRow(page.tr("&Place:"), place)
+    form.addRow(QCoreApplication.translate("FlowPage", "&Place:"), place)
     page.body.addLayout(form)
     observer.textEdited.connect(lambda text: (flow.set_field("observer", text), page.refresh()))
     place.textEdited.connect(lambda text: flow.set_field("place", text))
@@ -994,10 +1027,10 @@ class EntryListPage(FlowPage):
         try:
             self._add()
         except InputError as error:
-            self.problem.setText(error.message)
+            self.problem.setText(error.translated_message())
             return
         except (CompassError, StoreError) as error:  # a full disk: the entry stays as typed
-            self.problem.setText(self.tr("Not recorded: {reason}").format(reason=error))
+            self.problem.setText(self.tr("Not recorded: {reason}").format(reason=error_text(error)))
             return
         self.editor.set_entry(self.flow.entry(self.prefix))
         self.editor.first_field().setFocus()
@@ -1009,7 +1042,9 @@ class EntryListPage(FlowPage):
             try:
                 self.flow.withdraw(selected)
             except StoreError as error:
-                self.problem.setText(self.tr("Not withdrawn: {reason}").format(reason=error))
+                self.problem.setText(
+                    self.tr("Not withdrawn: {reason}").format(reason=error_text(error))
+                )
                 return
             self.refresh()
 
@@ -1185,7 +1220,7 @@ class FlowWizard(QWizard):
         except (CompassError, StoreError) as error:
             page = self.currentPage()
             if isinstance(page, FlowPage):
-                page.problem.setText(str(error))
+                page.problem.setText(error_text(error))
             return
         self.card_made.emit(card)
         super().accept()

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Signal
+from PySide6.QtCore import QCoreApplication, Signal
 from PySide6.QtWidgets import (
     QCheckBox,
     QComboBox,
@@ -23,9 +23,9 @@ from PySide6.QtWidgets import (
 
 from compass_gui.core.angles import format_deviation, format_heading
 from compass_gui.core.coefficients import COEFFICIENT_NAMES, ShieldingConstants
-from compass_gui.core.errors import CompassError, InputError
-from compass_gui.core.records import Correctors, MagnetSet
-from compass_gui.survey.entries import SOURCE_LABELS
+from compass_gui.core.errors import CompassError, InputError, error_text
+from compass_gui.core.i18n import QT_TRANSLATE_NOOP, format_text, number
+from compass_gui.core.records import Correctors, MagnetSet, red_end_text
 from compass_gui.survey.full import (
     AIRY_SEQUENCE,
     CHECKLIST,
@@ -47,6 +47,7 @@ from compass_gui.ui.wizards.common import (
     label,
     observer_form,
     result_table,
+    source_name,
 )
 from compass_gui.ui.wizards.lambda_wizard import ReadingsPage
 
@@ -69,9 +70,9 @@ def _full(page: FlowPage) -> FullCompensationFlow:
 
 # marked for lupdate here, translated where shown
 _CORRECTOR: dict[str, str] = {
-    "B": str(QT_TRANSLATE_NOOP("FullWizard", "fore-and-aft magnets (B)")),
-    "C": str(QT_TRANSLATE_NOOP("FullWizard", "athwartship magnets (C)")),
-    "D": str(QT_TRANSLATE_NOOP("FullWizard", "spheres (D)")),
+    "B": QT_TRANSLATE_NOOP("FullWizard", "fore-and-aft magnets (B)"),
+    "C": QT_TRANSLATE_NOOP("FullWizard", "athwartship magnets (C)"),
+    "D": QT_TRANSLATE_NOOP("FullWizard", "spheres (D)"),
 }
 
 
@@ -100,7 +101,7 @@ class MagnetSetEditor(QWidget):
         self.red_end = QComboBox()
         self.red_end.addItem("—", "")
         for direction in directions:
-            self.red_end.addItem(self.tr("red end {d}").format(d=direction), direction)
+            self.red_end.addItem(red_end_text(direction), direction)
         self.red_end.setCurrentIndex(max(self.red_end.findData(magnets.red_end), 0))
         self.count.setToolTip(self.tr("number of magnets"))
         self.count.setSuffix(self.tr(" magnets"))
@@ -149,9 +150,15 @@ class _Start(FlowPage):
             ),
         )
         card = flow.card
+        kinds = {
+            "full": self.tr("full"),
+            "update": self.tr("update"),
+            "lambda": self.tr("lambda"),
+            "imported": self.tr("imported"),
+        }
         previous = (
             self.tr("Previous card: {date} ({kind}).").format(
-                date=card.issued.isoformat(), kind=card.kind
+                date=card.issued.isoformat(), kind=kinds.get(card.kind, card.kind)
             )
             if card
             else self.tr("No previous card.")
@@ -293,10 +300,10 @@ class _Airy(FlowPage):
         try:
             _full(self).observe_airy()
         except InputError as error:
-            self.problem.setText(error.message)
+            self.problem.setText(error.translated_message())
             return
         except StoreError as error:  # a full disk: the entry stays as typed
-            self.problem.setText(self.tr("Not recorded: {reason}").format(reason=error))
+            self.problem.setText(self.tr("Not recorded: {reason}").format(reason=error_text(error)))
             return
         self.editor.set_entry(self.flow.entry("airy"))
         self.refresh()
@@ -321,7 +328,7 @@ class _Airy(FlowPage):
         try:
             _full(self).skip_airy()
         except InputError as error:
-            self.problem.setText(error.message)
+            self.problem.setText(error.translated_message())
             return
         self.refresh()
 
@@ -332,18 +339,23 @@ class _Airy(FlowPage):
         if step is None:
             self.step_label.setText(self.tr("Airy's sequence is done. Next: the residual swing."))
         else:
-            number = AIRY_SEQUENCE.index(step) + 1
-            part = self.tr("all") if step.fraction == 1.0 else self.tr("half")
-            self.step_label.setText(
+            template = (
                 self.tr(
-                    "Step {n} of {total}: steady on <b>magnetic {heading:03.0f}° ({name})</b>. The {corrector} remove {part} of the deviation. Expected here: about {expected}."
-                ).format(
-                    n=number,
+                    "Step {n} of {total}: steady on <b>magnetic {heading:03.0f}° ({name})</b>. The {corrector} remove all of the deviation. Expected here: about {expected}."
+                )
+                if step.fraction == 1.0
+                else self.tr(
+                    "Step {n} of {total}: steady on <b>magnetic {heading:03.0f}° ({name})</b>. The {corrector} remove half of the deviation. Expected here: about {expected}."
+                )
+            )
+            self.step_label.setText(
+                format_text(
+                    template,
+                    n=AIRY_SEQUENCE.index(step) + 1,
                     total=len(AIRY_SEQUENCE),
                     heading=step.magnetic_deg,
                     name=step.name,
                     corrector=_corrector(step.coefficient),
-                    part=part,
                     expected=format_deviation(flow.predicted(step.magnetic_deg)),
                 )
             )
@@ -354,13 +366,19 @@ class _Airy(FlowPage):
         self.position_box.setVisible(pending is not None)
         if pending is not None:
             self.positions.setCurrentIndex({"B": 0, "C": 1, "D": 2}[pending.step.coefficient])
-            self.instruction.setText(
+            template = (
                 self.tr(
-                    "Observed {observed} (compass {compass}). Remove {part}, {remove}, with the {corrector}: {advice}. Set it until the compass reads <b>{target}</b>; then record the corrector's position."
-                ).format(
+                    "Observed {observed} (compass {compass}). Remove all, {remove}, with the {corrector}: {advice}. Set it until the compass reads <b>{target}</b>; then record the corrector's position."
+                )
+                if pending.step.fraction == 1.0
+                else self.tr(
+                    "Observed {observed} (compass {compass}). Remove half, {remove}, with the {corrector}: {advice}. Set it until the compass reads <b>{target}</b>; then record the corrector's position."
+                )
+            )
+            self.instruction.setText(
+                template.format(
                     observed=format_deviation(pending.observed_deg),
                     compass=format_heading(pending.compass_deg),
-                    part=self.tr("all") if pending.step.fraction == 1.0 else self.tr("half"),
                     remove=format_deviation(pending.remove_deg),
                     corrector=_corrector(pending.step.coefficient),
                     advice=pending.advice.describe(),
@@ -378,13 +396,13 @@ class _Airy(FlowPage):
         for index, instruction in enumerate(rows):
             record = instruction.record
             cells = (
-                f"{instruction.step.magnetic_deg:03.0f}° {instruction.step.name}",
+                f"{number(instruction.step.magnetic_deg, '03.0f')}° {instruction.step.name}",
                 format_deviation(instruction.observed_deg),
                 _corrector(instruction.step.coefficient),
                 format_deviation(instruction.advice.change_deg)
                 if record.adjusted
                 else self.tr("not moved"),
-                self.tr("yes") if record.confirmed else self.tr("…"),
+                self.tr("yes") if record.confirmed else "…",
             )
             for column, text in enumerate(cells):
                 self.history.setItem(index, column, QTableWidgetItem(text))
@@ -416,13 +434,13 @@ def _swing_page(flow: FullCompensationFlow) -> EntryListPage:
         row=lambda o: (
             format_heading(o.compass_deg),  # type: ignore[arg-type]
             format_deviation(o.deviation_deg),  # type: ignore[arg-type]
-            SOURCE_LABELS.get(o.source, o.source),
-            " ".join(f"{v:g}" for v in o.forces),
+            source_name(o.source),
+            " ".join(number(v, "g") for v in o.forces),
             o.note,
         ),
         count=lambda: QCoreApplication.translate(
-            "FullWizard", "{done} headings (at least {needed})"
-        ).format(done=flow.headings_done(), needed=RESIDUAL_HEADINGS_NEEDED),
+            "FullWizard", "%n heading(s) (at least {needed})", None, flow.headings_done()
+        ).format(needed=RESIDUAL_HEADINGS_NEEDED),
     )
 
 
@@ -459,14 +477,14 @@ class _Fit(FlowPage):
         try:
             fit = flow.fit()
         except CompassError as error:
-            self.numbers.setText(escape(error))
+            self.numbers.setText(escape(error_text(error)))
             super().initializePage()
             return
         exact = fit.coefficients.degrees()
         harmonics = fit.harmonics.as_dict()
         std = fit.std_deg
         cells = "".join(
-            f"<tr><td><b>{n}</b></td><td align=right>{format_deviation(exact[n], 2)}</td><td align=right>{f'± {std[n]:.2f}°' if std else ''}</td><td align=right>{format_deviation(harmonics[n], 2)}</td></tr>"
+            f"<tr><td><b>{n}</b></td><td align=right>{format_deviation(exact[n], 2)}</td><td align=right>{'± ' + number(std[n], '.2f') + '°' if std else ''}</td><td align=right>{format_deviation(harmonics[n], 2)}</td></tr>"
             for n in COEFFICIENT_NAMES
         )
         heads = (
@@ -478,18 +496,27 @@ class _Fit(FlowPage):
         lines = [result_table(heads, cells)]
         if fit.lam is not None:
             k = ShieldingConstants.from_coefficients(fit.coefficients).as_dict()
-            lam_std = f" ± {fit.lambda_std:.4f}" if fit.lambda_std is not None else ""
+            lam_std = " ± " + number(fit.lambda_std, ".4f") if fit.lambda_std is not None else ""
             lines.append(
-                self.tr(
-                    "λ = {lam:.4f}{std}; constants of the simplified formula: M {M:+.2f}°, N {N:.4f}, U {U:+.2f}°, V {V:.4f}"
-                ).format(lam=fit.lam, std=lam_std, **k)
+                format_text(
+                    self.tr(
+                        "λ = {lam:.4f}{std}; constants of the simplified formula: M {M:+.2f}°, N {N:.4f}, U {U:+.2f}°, V {V:.4f}"
+                    ),
+                    lam=fit.lam,
+                    std=lam_std,
+                    **k,
+                )
             )
         elif flow.card is not None and flow.card.lam is not None:
             lines.append(
-                self.tr(
-                    "⚠ The deflector was not read: the card carries over λ = {lam:.4f} from the card of {date}. "
-                    "If the spheres or the Flinders bar were moved, determine λ anew (Compass → λ from the deflector)."
-                ).format(lam=flow.card.lam, date=flow.card.issued.isoformat())
+                format_text(
+                    self.tr(
+                        "⚠ The deflector was not read: the card carries over λ = {lam:.4f} from the card of {date}. "
+                        "If the spheres or the Flinders bar were moved, determine λ anew (Compass → λ from the deflector)."
+                    ),
+                    lam=flow.card.lam,
+                    date=flow.card.issued.isoformat(),
+                )
             )
         else:
             lines.append(
@@ -501,8 +528,11 @@ class _Fit(FlowPage):
             )
         if fit.sigma_deg is not None:
             lines.append(
-                self.tr("σ of one deviation {sigma:.2f}° ({dof} degrees of freedom)").format(
-                    sigma=fit.sigma_deg, dof=fit.dof
+                format_text(
+                    self.tr(
+                        "σ of one deviation {sigma:.2f}° (%n degree(s) of freedom)", "", fit.dof
+                    ),
+                    sigma=fit.sigma_deg,
                 )
             )
         lines += [f"⚠ {escape(w)}" for w in fit.warnings]

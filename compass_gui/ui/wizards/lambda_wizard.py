@@ -8,7 +8,8 @@ from PySide6.QtCore import QCoreApplication
 from PySide6.QtWidgets import QHBoxLayout, QLineEdit, QPushButton, QWidget
 
 from compass_gui.core.angles import format_deviation, format_heading
-from compass_gui.core.errors import CompassError, InputError
+from compass_gui.core.errors import CompassError, InputError, error_text
+from compass_gui.core.i18n import format_text, number
 from compass_gui.core.shielding import LAMBDA_REQUIRED_REL
 from compass_gui.survey.shielding_flow import SHIP_HEADINGS_NEEDED, LambdaFlow
 from compass_gui.survey.workspace import StoreError
@@ -50,7 +51,7 @@ class _Start(FlowPage):
         )
         card = flow.card
         assert card is not None
-        lam = f"{card.lam:.4f}" if card.lam is not None else self.tr("not determined")
+        lam = number(card.lam, ".4f") if card.lam is not None else self.tr("not determined")
         self.body.addWidget(
             label(
                 self.tr("<b>{vessel}</b> — {compass}<br>Card of {date}; λ now {lam}.").format(
@@ -117,10 +118,10 @@ class ReadingsPage(FlowPage):
         try:
             self.flow.add_shore()
         except InputError as error:
-            self.problem.setText(error.message)
+            self.problem.setText(error.translated_message())
             return
         except StoreError as error:  # a full disk: the entry stays as typed
-            self.problem.setText(self.tr("Not recorded: {reason}").format(reason=error))
+            self.problem.setText(self.tr("Not recorded: {reason}").format(reason=error_text(error)))
             return
         self.entry.clear()
         self.refresh()
@@ -129,18 +130,19 @@ class ReadingsPage(FlowPage):
         flow = self.flow
         self.list.show_rows(
             flow.observations("shore"),
-            lambda o: (o.entered.strftime("%H:%M"), " ".join(f"{v:g}" for v in o.forces)),
+            lambda o: (o.entered.strftime("%H:%M"), " ".join(number(v, "g") for v in o.forces)),
         )
         shore = flow.shore_readings()
         if shore is None:
             self.summary.setText("")
         else:
-            spread = f", spread {shore.spread:.2f}" if shore.spread is not None else ""
-            self.summary.setText(
-                self.tr("Shore: mean {mean:.2f} of {n} reading(s){spread}.").format(
-                    mean=shore.mean, n=len(shore.values), spread=spread
-                )
+            count = len(shore.values)
+            template = (
+                self.tr("Shore: mean {mean:.2f} of %n reading(s), spread {spread:.2f}.", "", count)
+                if shore.spread is not None
+                else self.tr("Shore: mean {mean:.2f} of %n reading(s).", "", count)
             )
+            self.summary.setText(format_text(template, mean=shore.mean, spread=shore.spread))
         super().refresh()
 
 
@@ -168,8 +170,8 @@ def _ship_page(flow: LambdaFlow) -> EntryListPage:
         ],
         row=lambda o: (
             format_heading(o.compass_deg, 1),  # type: ignore[arg-type]
-            " ".join(f"{v:g}" for v in o.forces),
-            f"{o.force:.2f}" if o.force else "",
+            " ".join(number(v, "g") for v in o.forces),
+            number(o.force, ".2f") if o.force else "",
             format_deviation(o.deviation_deg)
             if o.deviation_deg is not None
             else QCoreApplication.translate("LambdaWizard", "from the card"),
@@ -218,39 +220,48 @@ class _Result(FlowPage):
         try:
             fit = flow.result()
         except CompassError as error:
-            self.numbers.setText(escape(error))
+            self.numbers.setText(escape(error_text(error)))
             super().initializePage()
             return
         relative = fit.relative_std
-        verdict = (
+        verdict = format_text(
             self.tr(
                 "<b>Known well enough</b> for single-heading updates (better than {limit:.1f} %)."
             )
             if fit.adequate
             else self.tr(
                 "<b>Not known well enough</b> for single-heading updates (needs {limit:.1f} %): read the deflector again, more carefully, or on more headings."
-            )
-        ).format(limit=100 * LAMBDA_REQUIRED_REL)
+            ),
+            limit=100 * LAMBDA_REQUIRED_REL,
+        )
         std = (
-            self.tr(" ± {std:.4f} ({rel:.2f} %)").format(std=fit.lambda_std, rel=100 * relative)
+            format_text(" ± {std:.4f} ({rel:.2f} %)", std=fit.lambda_std, rel=100 * relative)
             if relative is not None
             else ""
         )
-        self.numbers.setText(
-            self.tr(
-                "λ exact = <b>{lam:.4f}</b>{std}<br>λ by the simplified formula (mean aboard / ashore) = {mean:.4f} (differs by {diff:+.2f} %)<br>Deflector ashore: {shore:.2f}{spread}<br>{verdict}"
-            ).format(
-                lam=fit.lam,
-                std=std,
+        shore = (
+            format_text(
+                self.tr("Deflector ashore: {shore:.2f}, spread {s:.2f}"),
+                shore=fit.shore.mean,
+                s=fit.shore.spread,
+            )
+            if fit.shore.spread is not None
+            else format_text(self.tr("Deflector ashore: {shore:.2f}"), shore=fit.shore.mean)
+        )
+        lines = [
+            format_text(self.tr("λ exact = <b>{lam:.4f}</b>{std}"), lam=fit.lam, std=std),
+            format_text(
+                self.tr(
+                    "λ by the simplified formula (mean aboard / ashore) = {mean:.4f} (differs by {diff:+.2f} %)"
+                ),
                 mean=fit.lambda_mean,
                 diff=100 * fit.mean_error_rel,
-                shore=fit.shore.mean,
-                spread=self.tr(", spread {s:.2f}").format(s=fit.shore.spread)
-                if fit.shore.spread is not None
-                else "",
-                verdict=verdict,
-            )
-            + "".join(f"<br>⚠ {escape(w)}" for w in fit.warnings)
+            ),
+            shore,
+            verdict,
+        ]
+        self.numbers.setText(
+            "<br>".join(lines) + "".join(f"<br>⚠ {escape(w)}" for w in fit.warnings)
         )
         headings = np.arange(0.0, 360.5, 2.0)
         self.curve.setData(

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from PySide6.QtCore import QCoreApplication
 from PySide6.QtWidgets import (
     QButtonGroup,
     QFormLayout,
@@ -15,7 +16,8 @@ from PySide6.QtWidgets import (
 from compass_gui.core.angles import angle_difference, format_deviation, format_heading
 from compass_gui.core.coefficients import ShieldingConstants
 from compass_gui.core.correctors import Advice
-from compass_gui.core.errors import CompassError
+from compass_gui.core.errors import CompassError, error_text
+from compass_gui.core.i18n import format_text, number
 from compass_gui.core.model import DeviationModel
 from compass_gui.core.swing import Observation
 from compass_gui.survey.update import ERROR_FIELDS, AdjustTarget, UpdateFlow
@@ -39,8 +41,9 @@ def prefilled_label(page: FlowPage) -> QLabel:
     """The line that says the page holds a check of the book's, not what is observed now (hidden if not)."""
     flow = _update(page)
     text = (
-        page.tr(
-            "Prefilled from the book's check of {utc}: check the values, they are from then."
+        QCoreApplication.translate(
+            "UpdateWizard",
+            "Prefilled from the book's check of {utc}: check the values, they are from then.",
         ).format(utc=flow.prefilled_from)
         if flow.prefilled_from
         else ""
@@ -57,37 +60,64 @@ def _update(page: FlowPage) -> UpdateFlow:
     return flow
 
 
-def advice_text(page: QWidget, item: Advice) -> str:
-    """A corrector's move in plain words (translated)."""
-    amount = f"{abs(item.change_deg):.1f}°"
+def advice_text(item: Advice) -> str:
+    """A corrector's move in plain words (translated): one sentence each, joined."""
+    amount = number(abs(item.change_deg), ".1f") + "°"
     if item.negligible:
-        return page.tr("{c}: no change needed.").format(c=item.coefficient)
-    corrector = (
-        page.tr("fore-and-aft magnets")
-        if item.coefficient == "B"
-        else page.tr("athwartship magnets")
+        return QCoreApplication.translate("UpdateWizard", "{c}: no change needed.").format(
+            c=item.coefficient
+        )
+    reducing = item.change_deg < 0
+    change = (
+        QCoreApplication.translate(
+            "UpdateWizard", "<b>{c}: reduce by {amount}</b> (Δ{c} = {delta})."
+        )
+        if reducing
+        else QCoreApplication.translate(
+            "UpdateWizard", "<b>{c}: increase by {amount}</b> (Δ{c} = {delta})."
+        )
     )
-    verb = page.tr("reduce") if item.change_deg < 0 else page.tr("increase")
-    directions = {
-        "forward": page.tr("forward"),
-        "aft": page.tr("aft"),
-        "port": page.tr("to port"),
-        "starboard": page.tr("to starboard"),
+    scale = (
+        QCoreApplication.translate(
+            "UpdateWizard", "With a corrector scale in degrees: lower its reading by {amount}."
+        )
+        if reducing
+        else QCoreApplication.translate(
+            "UpdateWizard", "With a corrector scale in degrees: raise its reading by {amount}."
+        )
+    )
+    loose = {
+        ("B", "forward"): QCoreApplication.translate(
+            "UpdateWizard",
+            "With loose magnets: strengthen the fore-and-aft magnets laid red end forward (raise them or add one), "
+            "or weaken those laid red end aft (lower them or take one out).",
+        ),
+        ("B", "aft"): QCoreApplication.translate(
+            "UpdateWizard",
+            "With loose magnets: strengthen the fore-and-aft magnets laid red end aft (raise them or add one), "
+            "or weaken those laid red end forward (lower them or take one out).",
+        ),
+        ("C", "port"): QCoreApplication.translate(
+            "UpdateWizard",
+            "With loose magnets: strengthen the athwartship magnets laid red end to port (raise them or add one), "
+            "or weaken those laid red end to starboard (lower them or take one out).",
+        ),
+        ("C", "starboard"): QCoreApplication.translate(
+            "UpdateWizard",
+            "With loose magnets: strengthen the athwartship magnets laid red end to starboard (raise them or add one), "
+            "or weaken those laid red end to port (lower them or take one out).",
+        ),
     }
-    return page.tr(
-        "<b>{c}: {verb} by {amount}</b> (Δ{c} = {delta}). With a corrector scale in degrees: {move} its reading by {amount}. "
-        "With loose magnets: strengthen the {corrector} laid red end {strong} (raise them or add one), "
-        "or weaken those laid red end {weak} (lower them or take one out)."
-    ).format(
-        c=item.coefficient,
-        verb=verb,
-        amount=amount,
-        delta=format_deviation(item.change_deg, 2),
-        move=page.tr("lower") if item.change_deg < 0 else page.tr("raise"),
-        corrector=corrector,
-        strong=directions[item.strengthen],
-        weak=directions[item.weaken],
-    )
+    sentences = [
+        change.format(
+            c=item.coefficient, amount=amount, delta=format_deviation(item.change_deg, 2)
+        ),
+        scale.format(amount=amount),
+    ]
+    magnets = loose.get((item.coefficient, item.strengthen))
+    if magnets is not None:
+        sentences.append(magnets)
+    return " ".join(sentences)
 
 
 class _Start(FlowPage):
@@ -106,10 +136,11 @@ class _Start(FlowPage):
         k = ShieldingConstants.from_coefficients(card.coefficients).as_dict()
         self.body.addWidget(
             label(
-                self.tr(
-                    "<b>{vessel}</b> — {compass}<br>Card of {date}: A {A}, D {D}, E {E}, λ {lam:.4f}; "
-                    "the card's B {B}, C {C}.<br>Constants of the simplified formula: M {M:+.2f}°, N {N:.4f}, U {U:+.2f}°, V {V:.4f}."
-                ).format(
+                format_text(
+                    self.tr(
+                        "<b>{vessel}</b> — {compass}<br>Card of {date}: A {A}, D {D}, E {E}, λ {lam:.4f}; "
+                        "the card's B {B}, C {C}.<br>Constants of the simplified formula: M {M:+.2f}°, N {N:.4f}, U {U:+.2f}°, V {V:.4f}."
+                    ),
                     vessel=escape(flow.vessel.name),
                     compass=escape(flow.compass.label),
                     date=card.issued.isoformat(),
@@ -265,12 +296,12 @@ class _Result(FlowPage):
         try:
             result = flow.result()
         except CompassError as error:
-            self.numbers.setText(escape(error))
+            self.numbers.setText(escape(error_text(error)))
             super().initializePage()
             return
         rows = "".join(
             f"<tr><td><b>{name}</b></td><td align=right>{format_deviation(found, 2)}</td><td align=right>{format_deviation(simple, 2)}</td>"
-            f"<td align=right>{format_deviation(card, 2)}</td><td align=right><b>{format_deviation(delta, 2)}</b></td><td align=right>± {m:.2f}°</td></tr>"
+            f"<td align=right>{format_deviation(card, 2)}</td><td align=right><b>{format_deviation(delta, 2)}</b></td><td align=right>± {number(m, '.2f')}°</td></tr>"
             for name, found, simple, card, delta, m in (
                 (
                     "B",
@@ -300,10 +331,14 @@ class _Result(FlowPage):
         )
         self.numbers.setText(
             result_table(heads, rows)
-            + self.tr(
-                "Expected error of the deviation after the update: ± {M:.2f}°. "
-                "Deflector aboard / (λ × ashore) = {ratio:.4f}."
-            ).format(M=result.M_deg, ratio=result.force_ratio)
+            + format_text(
+                self.tr(
+                    "Expected error of the deviation after the update: ± {M:.2f}°. "
+                    "Deflector aboard / (λ × ashore) = {ratio:.4f}."
+                ),
+                M=result.M_deg,
+                ratio=result.force_ratio,
+            )
         )
         if result.within_tolerance:
             text = self.tr(
@@ -318,7 +353,9 @@ class _Result(FlowPage):
             text += self.tr(
                 " The change is within twice its own expected error: it may be measurement error — observe again (on another heading, or with better readings) before moving the correctors."
             )
-        self.decision.setText(text.format(change=result.table_change_deg, tol=result.tolerance_deg))
+        self.decision.setText(
+            format_text(text, change=result.table_change_deg, tol=result.tolerance_deg)
+        )
         observation = flow.observations("update")[-1]
         self.plot.show_curve(
             DeviationModel(flow.card.coefficients),  # type: ignore[union-attr]
@@ -359,15 +396,13 @@ class _Adjust(FlowPage):
         self.flow.set_field("adjusted", value)
         self.refresh()
 
-    def _target(self, item: Advice, target: AdjustTarget, order: str) -> str:
-        """The reading to aim for while this corrector is moved (as Airy's pages give it)."""
+    def _target(self, item: Advice, target: AdjustTarget, after_b: bool = False) -> str:
+        """The reading to aim for while this corrector is moved (as Airy's pages give it).
+
+        B is moved first; C then, or alone (``after_b``: B is moved before it).
+        """
         if item.negligible:
             return ""
-        magnets = (
-            self.tr("fore-and-aft (B) magnets")
-            if item.coefficient == "B"
-            else self.tr("athwartship (C) magnets")
-        )
         watch = (
             self.tr("watch the compass: this corrector moves it most on this heading")
             if target.watch == "compass"
@@ -375,32 +410,39 @@ class _Adjust(FlowPage):
                 "watch the deflector: on this heading this corrector moves the compass little"
             )
         )
-        text = self.tr(
-            "{order} move the {magnets} until the compass reads <b>{compass}</b> and the deflector about <b>{reading:.1f}</b> ({watch})."
-        ).format(
-            order=order,
-            magnets=magnets,
+        if item.coefficient == "B":
+            template = self.tr(
+                "First move the fore-and-aft (B) magnets until the compass reads <b>{compass}</b> and the deflector about <b>{reading:.1f}</b> ({watch})."
+            )
+        elif after_b:
+            template = self.tr(
+                "Then move the athwartship (C) magnets until the compass reads <b>{compass}</b> and the deflector about <b>{reading:.1f}</b> ({watch})."
+            )
+        else:
+            template = self.tr(
+                "Move the athwartship (C) magnets until the compass reads <b>{compass}</b> and the deflector about <b>{reading:.1f}</b> ({watch})."
+            )
+        text = format_text(
+            template,
             compass=format_heading(target.compass_deg),
             reading=target.deflector,
             watch=watch,
         )
-        return "<br>" + text.strip()
+        return "<br>" + text
 
     def initializePage(self) -> None:  # noqa: N802 - Qt's name
         flow = _update(self)
         b, c = flow.advice()
         target_b, target_c = flow.adjust_targets()
-        first = self.tr("First") if not b.negligible else ""
-        self.b.setText(advice_text(self, b) + self._target(b, target_b, first))
-        self.c.setText(
-            advice_text(self, c) + self._target(c, target_c, self.tr("Then") if first else "")
-        )
+        self.b.setText(advice_text(b) + self._target(b, target_b))
+        self.c.setText(advice_text(c) + self._target(c, target_c, after_b=not b.negligible))
         observation = flow.update_observation()
         self.expected.setText(
-            self.tr(
-                "Keep the ship steady on the same heading (magnetic {magnetic}): the compass now reads {compass}. "
-                "When both are set it reads {final} and the deflector about {reading:.1f}; the deviation there is then the card's {deviation}."
-            ).format(
+            format_text(
+                self.tr(
+                    "Keep the ship steady on the same heading (magnetic {magnetic}): the compass now reads {compass}. "
+                    "When both are set it reads {final} and the deflector about {reading:.1f}; the deviation there is then the card's {deviation}."
+                ),
                 magnetic=format_heading(observation.compass_deg + observation.deviation_deg),
                 compass=format_heading(observation.compass_deg),
                 final=format_heading(target_c.compass_deg),
