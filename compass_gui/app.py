@@ -122,10 +122,11 @@ def main(argv: Sequence[str] | None = None) -> int:
                 return False
 
         def finish() -> None:
-            from compass_gui.ui.language import current_language
+            from compass_gui.ui.language import current_language, loaded_catalogues
 
             print(f"{APP_NAME}: main window painted in {_process_age():.2f} s")
-            print(f"{APP_NAME}: language {current_language()}")
+            catalogues = ", ".join(loaded_catalogues()) or "none"
+            print(f"{APP_NAME}: language {current_language()} (translations: {catalogues})")
             if plots:
                 wait_for_plots()
                 return
@@ -237,11 +238,15 @@ def build_window(folder: Path, *, language: str | None = None) -> MainWindow:
     """
     from compass_gui.core.settings import LANGUAGE, PALETTE
     from compass_gui.survey.workspace import open_workspace
-    from compass_gui.ui.language import install_language, resolve_language
+    from compass_gui.ui.language import current_language, install_language, resolve_language
 
+    # before the log opens: a new log's demonstration vessel is written in this language
+    install_language(resolve_language("", language))
     workspace = open_workspace(folder, wait_for_backup=False)
     try:
-        install_language(resolve_language(workspace.log.setting(LANGUAGE), language))
+        chosen = resolve_language(workspace.log.setting(LANGUAGE), language)
+        if chosen != current_language():
+            install_language(chosen)
         from compass_gui.ui.main_window import MainWindow
         from compass_gui.ui.palettes import PaletteManager
 

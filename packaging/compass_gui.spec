@@ -182,7 +182,7 @@ def executable(a, name, console):
 gui_exe = executable(gui, "compass-gui", console=False)
 cli_exe = executable(cli, "compass-cli", console=True)
 
-COLLECT(  # noqa: F821
+folder = COLLECT(  # noqa: F821
     gui_exe,
     gui.binaries,
     gui.datas,
@@ -193,3 +193,12 @@ COLLECT(  # noqa: F821
     upx=False,
     name="compass-gui",
 )
+
+if sys.platform == "darwin":  # an application bundle around the folder (not built here: Linux)
+    BUNDLE(  # noqa: F821
+        folder,
+        name="compass-gui.app",
+        icon=None,  # no .icns yet: make one from packaging/icon/*.png with iconutil
+        bundle_identifier="org.compass-gui.compass-gui",
+        info_plist={"NSHighResolutionCapable": True},
+    )

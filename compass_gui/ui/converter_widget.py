@@ -37,7 +37,7 @@ class ConverterWidget(QWidget):
         self._options = DisplayOptions()
         # the ship's position, optional: the World Magnetic Model's variation there, offered
         self.position = QLineEdit()
-        self.position.setPlaceholderText("53 25.8 N 14 33 E")
+        self.position.setPlaceholderText(self.tr("53 25.8 N 14 33 E"))
         self.position.setToolTip(
             format_text(
                 self.tr("The ship's position ({example}): the model's variation there is offered"),
@@ -48,7 +48,7 @@ class ConverterWidget(QWidget):
         self.model_note.setWordWrap(True)
         self.model_variation: float | None = None  # the model's, at the position typed
         self.variation = QLineEdit("0")
-        self.variation.setPlaceholderText("3.5E, 2°30'W")
+        self.variation.setPlaceholderText(self.tr("3.5E, 2°30'W"))
         self.variation.setToolTip(
             self.tr("Variation (declination) from the chart: 3.5E, -2, 2°30'W")
         )

@@ -25,6 +25,7 @@ from compass_gui.core.i18n import format_text
 from compass_gui.core.records import COMPASS_POSITIONS, check_imo
 from compass_gui.core.settings import ALL_SETTINGS, Setting
 from compass_gui.survey.workspace import RecordCount
+from compass_gui.ui.numbers import DecimalSpinBox
 from compass_gui.ui.text import message_box
 
 __all__ = ["LANGUAGE_NAMES", "CompassDialog", "SettingsDialog", "VesselDialog", "confirm_delete"]
@@ -185,7 +186,7 @@ class SettingsDialog(_FormDialog):
             spin.setValue(int(value))
             return spin
         if setting.type is float:
-            dspin = QDoubleSpinBox()
+            dspin = DecimalSpinBox()  # "1.5" and "1,5" in every language
             dspin.setDecimals(1)
             dspin.setSingleStep(0.5)
             dspin.setRange(float(setting.minimum or 0.0), float(setting.maximum or 1000.0))

@@ -29,6 +29,7 @@ __all__ = [
     "LANGUAGES",
     "current_language",
     "install_language",
+    "loaded_catalogues",
     "latest_window",
     "resolve_language",
     "switch_language",
@@ -42,6 +43,7 @@ LOCALES = {"en": "en_GB", "ru": "ru_RU", "pl": "pl_PL"}
 FOLDER = Path(__file__).resolve().parent.parent / "resources" / "i18n"
 
 _installed: list[QTranslator] = []
+_loaded: list[str] = []  # the catalogues installed, by name ("compass_gui_ru", "qtbase_ru")
 _current = "en"
 # the window built by the last switch: held here, since nothing else holds a top-level window
 _windows: list[MainWindow] = []
@@ -71,6 +73,11 @@ def current_language() -> str:
     return _current
 
 
+def loaded_catalogues() -> list[str]:
+    """The translation files installed for it ("compass_gui_ru", "qtbase_ru"): what --check says."""
+    return list(_loaded)
+
+
 def _translator(name: str, *folders: str) -> QTranslator | None:
     for folder in folders:
         translator = QTranslator()
@@ -95,13 +102,14 @@ def install_language(code: str) -> str:
         app.removeTranslator(old)
     _installed.clear()
     qt_folder = QLibraryInfo.path(QLibraryInfo.LibraryPath.TranslationsPath)
-    found = [_translator(f"compass_gui_{code}", str(FOLDER))]
-    if code != "en":
-        found.append(_translator(f"qtbase_{code}", qt_folder, str(FOLDER)))
-    for translator in found:
+    names = [f"compass_gui_{code}"] + ([f"qtbase_{code}"] if code != "en" else [])
+    _loaded.clear()
+    for name in names:
+        translator = _translator(name, str(FOLDER), qt_folder)
         if translator is not None:
             app.installTranslator(translator)
             _installed.append(translator)
+            _loaded.append(name)
     QLocale.setDefault(QLocale(LOCALES[code]))
     i18n.install(QCoreApplication.translate, DECIMAL[code])
     _current = code

@@ -198,3 +198,31 @@ def _is_format(node: ast.AST) -> bool:
         and isinstance(node.func, ast.Attribute)
         and node.func.attr == "format"
     )
+
+
+# Qt's setters and constructors that put a text in front of the user
+SHOWN = {
+    "setText", "setPlaceholderText", "setToolTip", "setStatusTip", "setWindowTitle", "setTitle",
+    "addItem", "addTab", "setTabText", "showMessage", "QLabel", "QPushButton", "QCheckBox",
+    "QGroupBox", "QRadioButton", "QAction", "setHorizontalHeaderLabels", "setHeaderLabels",
+}
+
+
+def test_no_english_words_reach_the_screen_without_the_translator() -> None:
+    """A literal with words given straight to a widget (not through tr) is never translated."""
+    import re
+
+    words = re.compile(r"[A-Za-z]{3,}")
+    found = []
+    for path in sorted((PACKAGE / "ui").rglob("*.py")):
+        for node, name in _calls(path):
+            if name not in SHOWN:
+                continue
+            for arg in node.args:
+                texts = [arg] if _literal(arg) else []
+                if isinstance(arg, ast.List | ast.Tuple):
+                    texts = [e for e in arg.elts if _literal(e)]
+                for text in texts:
+                    if words.search(re.sub(r"<[^>]*>", "", str(text.value))):
+                        found.append(f"{_where(path, node)}: {ast.unparse(node)[:90]}")
+    assert not found, "\n".join(found)

@@ -50,8 +50,7 @@ def window(
         data_dir.mkdir(parents=True, exist_ok=True)
         shutil.copyfile(seeded_log, data_dir / DATABASE_NAME)
     main = build_window(data_dir)
-    qtbot.addWidget(main)
-    main.show()
+    main.show()  # closed below, not by qtbot: a language switch may have replaced (deleted) it
     qtbot.waitExposed(main)
     yield main
     workspace = main.workspace

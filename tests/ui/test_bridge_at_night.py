@@ -185,10 +185,7 @@ def test_the_card_view_at_1280_by_720_overlaps_and_clips_nothing(
 def _dialogs(window: MainWindow) -> Iterator[tuple[str, object]]:
     yield "vessel", window.add_vessel_action.trigger
     yield "compass", window.add_compass_action.trigger
-    settings = next(
-        a for a in window.findChildren(type(window.add_vessel_action)) if "Settings" in a.text()
-    )
-    yield "settings", settings.trigger
+    yield "settings", window.edit_settings  # Tools → Settings… (its action's text is translated)
     yield "backup", window.restore_action.trigger
 
 
@@ -203,6 +200,11 @@ def _first_fields(dialog: QWidget) -> QWidget:
 def test_every_dialog_fits_opens_in_its_first_field_and_shows_no_ampersand(
     window: MainWindow, qtbot: QtBot
 ) -> None:
+    check_dialogs(window, qtbot)
+
+
+def check_dialogs(window: MainWindow, qtbot: QtBot) -> None:
+    """Each dialog of the window fits 1280 × 720, clips no label, opens in its first field."""
     window.workspace.backup()  # so that File → Restore has a list to show
     window.navigator.setCurrentItem(window.navigator.topLevelItem(0))
     for name, open_it in _dialogs(window):

@@ -22,7 +22,7 @@ from compass_gui.store.log import DATABASE_NAME
 from compass_gui.ui import language as lang
 from compass_gui.ui.lazy_plot import LazyPlot
 from compass_gui.ui.main_window import MainWindow
-from tests.ui.test_bridge_at_night import SCREEN, _check_view
+from tests.ui.test_bridge_at_night import SCREEN, _check_view, check_dialogs
 from tests.ui.test_wizard_bridge import _page_texts, assert_fits_small_screen
 from tests.ui.test_wizard_walk import KINDS, walk
 
@@ -111,17 +111,13 @@ def test_switching_relabels_the_window_and_keeps_the_selection_tab_and_typed_tex
     qtbot.keyClicks(field, "123")
     typed = field.text()
     new = lang.switch_language(window, "ru")
-    qtbot.addWidget(new)
     assert new is not window and new.isVisible() and not window.isVisible()
     assert new.windowTitle() == _tr("MainWindow", TITLE) != TITLE
     assert new.selected == cards[-1]
     assert new.tabs.currentIndex() == 1
     assert new.converter.findChildren(QLineEdit)[0].text() == typed
     back = lang.switch_language(new, "en")
-    qtbot.addWidget(back)
     assert back.windowTitle() == TITLE and back.selected == cards[-1]
-    back.tasks.wait()
-    back.close()
 
 
 @pytest.mark.parametrize("kind", KINDS)
@@ -137,7 +133,6 @@ def test_switching_with_a_wizard_open_keeps_its_page_and_every_field(
     page, typed = wizard.currentId(), [e.text() for e in edits]
     english_title = wizard.currentPage().title()
     new = lang.switch_language(window, "pl")
-    qtbot.addWidget(new)
     again = new.wizard
     assert again is not None and again is not wizard and again.isVisible()
     qtbot.waitUntil(lambda: again.currentId() == page)
@@ -145,8 +140,6 @@ def test_switching_with_a_wizard_open_keeps_its_page_and_every_field(
     assert again.currentPage().title() not in ("", english_title)
     assert again.flow is wizard.flow
     again.reject()
-    new.tasks.wait()
-    new.close()
 
 
 # --- every text translated, and fitting ------------------------------------------------------
@@ -308,3 +301,34 @@ def test_number_fields_take_a_point_and_a_comma_in_the_language(
         box.interpretText()
         assert box.value() == pytest.approx(value), typed
         assert "," in box.text() and "." not in box.text()
+
+
+def test_the_settings_dialog_switches_the_language_and_the_setting_stays(
+    window: MainWindow, qtbot: QtBot
+) -> None:
+    from PySide6.QtWidgets import QComboBox, QDialog
+
+    from tests.ui.helpers import when_modal
+
+    def choose_polish(dialog: QWidget) -> None:
+        box = dialog.editors["language"]  # type: ignore[attr-defined]
+        assert isinstance(box, QComboBox)
+        names = [box.itemText(i) for i in range(box.count())]
+        assert names == ["System language", "English", "Русский", "Polski"]
+        box.setCurrentIndex(box.findData("pl"))
+        assert isinstance(dialog, QDialog)
+        dialog.accept()
+
+    when_modal(choose_polish)
+    window.edit_settings()
+    qtbot.waitUntil(lambda: lang.latest_window(window) is not window)
+    new = lang.latest_window(window)
+    assert lang.current_language() == "pl"
+    assert new.windowTitle() == _tr("MainWindow", TITLE) != TITLE
+    assert new.workspace.setting(LANGUAGE) == "pl"
+
+
+def test_every_dialog_fits_and_opens_in_its_first_field_in_the_language(
+    translated: MainWindow, qtbot: QtBot
+) -> None:
+    check_dialogs(translated, qtbot)

@@ -108,15 +108,15 @@
         <name>AutoChecks</name>
         <message>
             <source>waiting for the feed's headings</source>
-            <translation>oczekiwanie na kursy z czujników</translation>
+            <translation>oczekiwanie na kursy z łącza NMEA</translation>
         </message>
         <message>
             <source>no fresh true (HDT/THS) heading from the feed</source>
-            <translation>brak aktualnego kursu rzeczywistego (HDT/THS) z czujników</translation>
+            <translation>brak aktualnego kursu rzeczywistego (HDT/THS) z łącza NMEA</translation>
         </message>
         <message>
             <source>no fresh magnetic (HDG/HDM) heading from the feed</source>
-            <translation>brak aktualnego kursu magnetycznego (HDG/HDM) z czujników</translation>
+            <translation>brak aktualnego kursu magnetycznego (HDG/HDM) z łącza NMEA</translation>
         </message>
         <message>
             <source>heading steady for {covered:.0f} s; a check after {window:.0f} s</source>
@@ -132,7 +132,7 @@
         </message>
         <message>
             <source>no fresh position from the feed: the variation is not known</source>
-            <translation>brak aktualnej pozycji z czujników: deklinacja nieznana</translation>
+            <translation>brak aktualnej pozycji z łącza NMEA: deklinacja nieznana</translation>
         </message>
         <message>
             <source>no check: {error}</source>
@@ -281,7 +281,7 @@ Obecny dziennik zostanie najpierw zapisany w kopii zapasowej: jej przywrócenie 
         </message>
         <message>
             <source>the checks scatter {factor:.1f} times more than the instruments' errors allow (χ² = {chi2:.1f} on {dof} degrees of freedom, beyond the 99 % limit): the standard errors are scaled by it; look for a sign entered the wrong way (E/W), a mistyped heading, or A, D, E changed since the card (a swing is then due)</source>
-            <translation>rozrzut kontroli jest {factor:.1f} razy większy, niż pozwalają błędy przyrządów (χ² = {chi2:.1f} przy {dof} stopniach swobody, poza granicą 99 %): błędy standardowe zostały odpowiednio powiększone; sprawdź, czy znak nie został wpisany odwrotnie (E/W), czy kurs nie ma literówki, lub czy A, D, E nie zmieniły się od sporządzenia tabeli (wtedy potrzebne jest wyznaczenie dewiacji na ośmiu kursach)</translation>
+            <translation>rozrzut kontroli jest {factor:.1f} razy większy, niż pozwalają błędy przyrządów (χ² = {chi2:.1f} przy {dof} stopniach swobody, poza granicą 99 %): błędy średnie zostały odpowiednio powiększone; sprawdź, czy znak nie został wpisany odwrotnie (E/W), czy kurs nie ma literówki, lub czy A, D, E nie zmieniły się od sporządzenia tabeli (wtedy potrzebne jest wyznaczenie dewiacji na ośmiu kursach)</translation>
         </message>
         <message>
             <source>Check on {heading} next: the checks {on} cannot separate B and C well (geometry {geometry:.1f}, more than {limit:g}); it would fix B and C to ±{std:.1f}°.</source>
@@ -293,7 +293,7 @@ Obecny dziennik zostanie najpierw zapisany w kopii zapasowej: jej przywrócenie 
         </message>
         <message>
             <source>The check on {heading} at {time} lies {score:.1f}σ from the others: check it, or exclude it.</source>
-            <translation>Kontrola na KK {heading} o {time} odbiega od pozostałych o {score:.1f}σ: sprawdź ją lub wyklucz.</translation>
+            <translation>Kontrola na KK {heading} o {time} odbiega od pozostałych o {score:.1f}σ: sprawdź ją lub wyłącz.</translation>
         </message>
         <message>
             <source>B has moved {delta:+.1f}° ± {std:.1f}°</source>
@@ -310,9 +310,9 @@ Obecny dziennik zostanie najpierw zapisany w kopii zapasowej: jej przywrócenie 
         <message numerus="yes">
             <source>No checks to use yet (%n excluded): {advice}</source>
             <translation>
-                <numerusform>Brak jeszcze kontroli do użycia (%n wykluczona): {advice}</numerusform>
-                <numerusform>Brak jeszcze kontroli do użycia (%n wykluczone): {advice}</numerusform>
-                <numerusform>Brak jeszcze kontroli do użycia (%n wykluczonych): {advice}</numerusform>
+                <numerusform>Brak jeszcze kontroli do użycia (%n wyłączona): {advice}</numerusform>
+                <numerusform>Brak jeszcze kontroli do użycia (%n wyłączone): {advice}</numerusform>
+                <numerusform>Brak jeszcze kontroli do użycia (%n wyłączonych): {advice}</numerusform>
             </translation>
         </message>
         <message>
@@ -345,7 +345,7 @@ Obecny dziennik zostanie najpierw zapisany w kopii zapasowej: jej przywrócenie 
         </message>
         <message>
             <source>{moved} since the card: the card is off by up to {change:.1f}° ({tolerance}); restore B and C with the corrector magnets or issue a new card</source>
-            <translation>{moved} od sporządzenia tabeli: tabela odbiega do {change:.1f}° ({tolerance}); przywróć B i C magnesami kompensacyjnymi lub wystaw nową tabelę</translation>
+            <translation>{moved} od sporządzenia tabeli: tabela odbiega do {change:.1f}° ({tolerance}); przywróć B i C magnesami kompensacyjnymi lub wydaj nową tabelę</translation>
         </message>
         <message>
             <source>The card may be off by up to {change:.1f}° ± {std:.1f}° ({tolerance}), not yet certainly: check on {heading} next</source>
@@ -358,9 +358,9 @@ Obecny dziennik zostanie najpierw zapisany w kopii zapasowej: jej przywrócenie 
         <message numerus="yes">
             <source>The book agrees with the card (B {B:+.1f}° ± {std_B:.1f}°, C {C:+.1f}° ± {std_C:.1f}° from %n check(s); the table would change by at most {change:.1f}°, {tolerance})</source>
             <translation>
-                <numerusform>Dziennik zgadza się z tabelą (B {B:+.1f}° ± {std_B:.1f}°, C {C:+.1f}° ± {std_C:.1f}° z %n kontroli; tabela zmieniłaby się najwyżej o {change:.1f}°, {tolerance})</numerusform>
-                <numerusform>Dziennik zgadza się z tabelą (B {B:+.1f}° ± {std_B:.1f}°, C {C:+.1f}° ± {std_C:.1f}° z %n kontroli; tabela zmieniłaby się najwyżej o {change:.1f}°, {tolerance})</numerusform>
-                <numerusform>Dziennik zgadza się z tabelą (B {B:+.1f}° ± {std_B:.1f}°, C {C:+.1f}° ± {std_C:.1f}° z %n kontroli; tabela zmieniłaby się najwyżej o {change:.1f}°, {tolerance})</numerusform>
+                <numerusform>Rejestr zgadza się z tabelą (B {B:+.1f}° ± {std_B:.1f}°, C {C:+.1f}° ± {std_C:.1f}° z %n kontroli; tabela zmieniłaby się najwyżej o {change:.1f}°, {tolerance})</numerusform>
+                <numerusform>Rejestr zgadza się z tabelą (B {B:+.1f}° ± {std_B:.1f}°, C {C:+.1f}° ± {std_C:.1f}° z %n kontroli; tabela zmieniłaby się najwyżej o {change:.1f}°, {tolerance})</numerusform>
+                <numerusform>Rejestr zgadza się z tabelą (B {B:+.1f}° ± {std_B:.1f}°, C {C:+.1f}° ± {std_C:.1f}° z %n kontroli; tabela zmieniłaby się najwyżej o {change:.1f}°, {tolerance})</numerusform>
             </translation>
         </message>
     </context>
@@ -508,19 +508,19 @@ nica</translation>
         </message>
         <message>
             <source>update</source>
-            <translation>aktualizacja</translation>
+            <translation>aktualizacja na jednym kursie</translation>
         </message>
         <message>
             <source>lambda</source>
-            <translation>λ</translation>
+            <translation>λ z deflektora</translation>
         </message>
         <message>
             <source>imported</source>
-            <translation>zaimportowana</translation>
+            <translation>import</translation>
         </message>
         <message>
             <source>Card in force: none — the checks are printed without the card's deviation.</source>
-            <translation>Obowiązująca tabela dewiacji: brak — obserwacje wydrukowano bez dewiacji z tabeli.</translation>
+            <translation>Obowiązująca tabela: brak — kontrole wydrukowano bez dewiacji z tabeli.</translation>
         </message>
         <message>
             <source>Card in force: card {number} of {date} ({kind})</source>
@@ -537,14 +537,14 @@ nica</translation>
         <message numerus="yes">
             <source>From %n check(s): B {B} ± {std_B:.2f}°, C {C} ± {std_C:.2f}° (correlation {corr:+.2f}); since the card ΔB {dB}, ΔC {dC}; its table off by up to {change:.1f}° (tolerance {tolerance:g}°).</source>
             <translation>
-                <numerusform>Z %n obserwacji: B {B} ± {std_B:.2f}°, C {C} ± {std_C:.2f}° (korelacja {corr:+.2f}); od sporządzenia tabeli ΔB {dB}, ΔC {dC}; tabela odbiega o do {change:.1f}° (tolerancja {tolerance:g}°).</numerusform>
-                <numerusform>Z %n obserwacji: B {B} ± {std_B:.2f}°, C {C} ± {std_C:.2f}° (korelacja {corr:+.2f}); od sporządzenia tabeli ΔB {dB}, ΔC {dC}; tabela odbiega o do {change:.1f}° (tolerancja {tolerance:g}°).</numerusform>
-                <numerusform>Z %n obserwacji: B {B} ± {std_B:.2f}°, C {C} ± {std_C:.2f}° (korelacja {corr:+.2f}); od sporządzenia tabeli ΔB {dB}, ΔC {dC}; tabela odbiega o do {change:.1f}° (tolerancja {tolerance:g}°).</numerusform>
+                <numerusform>Z %n kontroli: B {B} ± {std_B:.2f}°, C {C} ± {std_C:.2f}° (korelacja {corr:+.2f}); od sporządzenia tabeli ΔB {dB}, ΔC {dC}; tabela odbiega o do {change:.1f}° (tolerancja {tolerance:g}°).</numerusform>
+                <numerusform>Z %n kontroli: B {B} ± {std_B:.2f}°, C {C} ± {std_C:.2f}° (korelacja {corr:+.2f}); od sporządzenia tabeli ΔB {dB}, ΔC {dC}; tabela odbiega o do {change:.1f}° (tolerancja {tolerance:g}°).</numerusform>
+                <numerusform>Z %n kontroli: B {B} ± {std_B:.2f}°, C {C} ± {std_C:.2f}° (korelacja {corr:+.2f}); od sporządzenia tabeli ΔB {dB}, ΔC {dC}; tabela odbiega o do {change:.1f}° (tolerancja {tolerance:g}°).</numerusform>
             </translation>
         </message>
         <message>
             <source>COMPASS ERROR BOOK</source>
-            <translation>DZIENNIK POPRAWEK KOMPASU</translation>
+            <translation>REJESTR POPRAWEK KOMPASU</translation>
         </message>
         <message>
             <source>page {number} of {total}</source>
@@ -553,9 +553,9 @@ nica</translation>
         <message numerus="yes">
             <source>%n check(s) of {first} to {last}</source>
             <translation>
-                <numerusform>%n obserwacja od {first} do {last}</numerusform>
-                <numerusform>%n obserwacje od {first} do {last}</numerusform>
-                <numerusform>%n obserwacji od {first} do {last}</numerusform>
+                <numerusform>%n kontrola od {first} do {last}</numerusform>
+                <numerusform>%n kontrole od {first} do {last}</numerusform>
+                <numerusform>%n kontroli od {first} do {last}</numerusform>
             </translation>
         </message>
         <message>
@@ -564,7 +564,7 @@ nica</translation>
         </message>
         <message>
             <source>No checks recorded.</source>
-            <translation>Brak obserwacji.</translation>
+            <translation>Brak kontroli.</translation>
         </message>
         <message>
             <source>Vessel: {vessel}</source>
@@ -577,9 +577,9 @@ nica</translation>
         <message numerus="yes">
             <source>%n check(s) in the compass log cannot be read and are not printed here (kept in the log untouched).</source>
             <translation>
-                <numerusform>%n obserwacja w dzienniku kompasu jest nieczytelna i nie została tu wydrukowana (w dzienniku pozostaje nienaruszona).</numerusform>
-                <numerusform>%n obserwacje w dzienniku kompasu są nieczytelne i nie zostały tu wydrukowane (w dzienniku pozostają nienaruszone).</numerusform>
-                <numerusform>%n obserwacji w dzienniku kompasu jest nieczytelnych i nie zostały tu wydrukowane (w dzienniku pozostają nienaruszone).</numerusform>
+                <numerusform>%n kontrola w dzienniku kompasu jest nieczytelna i nie została tu wydrukowana (w dzienniku pozostaje nienaruszona).</numerusform>
+                <numerusform>%n kontrole w dzienniku kompasu są nieczytelne i nie zostały tu wydrukowane (w dzienniku pozostają nienaruszone).</numerusform>
+                <numerusform>%n kontroli w dzienniku kompasu jest nieczytelnych i nie zostały tu wydrukowane (w dzienniku pozostają nienaruszone).</numerusform>
             </translation>
         </message>
         <message>
@@ -588,15 +588,15 @@ nica</translation>
         </message>
         <message>
             <source>Compass error book — {vessel} — {compass}</source>
-            <translation>Dziennik poprawek kompasu — {vessel} — {compass}</translation>
+            <translation>Rejestr poprawek kompasu — {vessel} — {compass}</translation>
         </message>
         <message>
             <source>No checks of the compass error recorded yet.</source>
-            <translation>Nie zapisano jeszcze żadnych wyznaczeń poprawki kompasu.</translation>
+            <translation>Nie zapisano jeszcze żadnych kontroli poprawki kompasu.</translation>
         </message>
         <message>
             <source>Compass error = true − compass; deviation = magnetic − compass (E +, W −); variation E +. True, magnetic and compass: the bearing observed (body, leading line, object) or the heading (gyro, GNSS). Card dev.: the card in force at the compass course; difference = deviation − card. {auto}: recorded from the heading feed. {excluded} (struck through): kept in the book, left out of the estimate. compass_gui {version}.</source>
-            <translation>Poprawka kompasu = rzeczywisty − kompasowy; dewiacja = magnetyczny − kompasowy (E +, W −); deklinacja E +. Rzecz., magn. i kompas: obserwowany namiar (ciało niebieskie, nabieżnik, obiekt) lub kurs (żyro, GNSS). Dew. tabeli: dewiacja obowiązującej tabeli na kursie kompasowym; różnica = dewiacja − tabela. {auto}: zapisano z czujnika kursu. {excluded} (przekreślone): zachowane w dzienniku, pominięte w ocenie. compass_gui {version}.</translation>
+            <translation>Poprawka kompasu = rzeczywisty − kompasowy; dewiacja = magnetyczny − kompasowy (E +, W −); deklinacja E +. Rzecz., magn. i kompas: obserwowany namiar (ciało niebieskie, nabieżnik, obiekt) lub kurs (żyro, GNSS). Dew. tabeli: dewiacja obowiązującej tabeli na kursie kompasowym; różnica = dewiacja − tabela. {auto}: zapisano z łącza NMEA. {excluded} (przekreślone): zachowane w rejestrze, pominięte w ocenie. compass_gui {version}.</translation>
         </message>
     </context>
     <context>
@@ -659,11 +659,11 @@ tor</translation>
         </message>
         <message>
             <source>&amp;New card from the book…</source>
-            <translation>&amp;Nowa tabela z dziennika…</translation>
+            <translation>&amp;Nowa tabela z rejestru…</translation>
         </message>
         <message>
             <source>Issue a card with B and C as the book finds them (asks first)</source>
-            <translation>Wystaw tabelę dewiacji z B i C wyznaczonymi z dziennika poprawek (najpierw zapyta)</translation>
+            <translation>Wydaj tabelę dewiacji z B i C wyznaczonymi z rejestru poprawek (najpierw zapyta)</translation>
         </message>
         <message>
             <source>&amp;Print…</source>
@@ -675,7 +675,7 @@ tor</translation>
         </message>
         <message>
             <source>The book's pages in the print preview</source>
-            <translation>Strony dziennika poprawek w podglądzie wydruku</translation>
+            <translation>Strony rejestru poprawek w podglądzie wydruku</translation>
         </message>
         <message>
             <source>who observed (kept)</source>
@@ -703,7 +703,7 @@ tor</translation>
         </message>
         <message>
             <source>From the feed's magnetic compass heading (HDG/HDM) and the gyro's true heading (HDT/THS), both fresh, with the variation of the World Magnetic Model at the feed's position: deviation = true − variation − compass</source>
-            <translation>Ze świeżych odebranych kursów: kursu kompasowego kompasu magnetycznego (HDG/HDM) i kursu rzeczywistego żyrokompasu (HDT/THS), z deklinacją według World Magnetic Model w odebranej pozycji: dewiacja = KR − deklinacja − KK</translation>
+            <translation>Z aktualnych kursów z łącza NMEA: kursu kompasu magnetycznego (HDG/HDM) i kursu rzeczywistego żyrokompasu (HDT/THS), z deklinacją według World Magnetic Model w pozycji z łącza: dewiacja = KR − deklinacja − KK</translation>
         </message>
         <message>
             <source>optional: 41.2 41.5</source>
@@ -719,7 +719,7 @@ tor</translation>
         </message>
         <message>
             <source>The book cannot be read: {reason}</source>
-            <translation>Nie można odczytać dziennika poprawek: {reason}</translation>
+            <translation>Nie można odczytać rejestru poprawek: {reason}</translation>
         </message>
         <message>
             <source>typed</source>
@@ -755,7 +755,7 @@ tor</translation>
         </message>
         <message>
             <source>Recorded automatically from the feed.</source>
-            <translation>Zapisana automatycznie z odbieranych danych.</translation>
+            <translation>Zapisana automatycznie z łącza NMEA.</translation>
         </message>
         <message>
             <source>Left out of the estimate.</source>
@@ -768,14 +768,14 @@ tor</translation>
         <message numerus="yes">
             <source>%n check(s) in the book</source>
             <translation>
-                <numerusform>%n kontrola w dzienniku</numerusform>
-                <numerusform>%n kontrole w dzienniku</numerusform>
-                <numerusform>%n kontroli w dzienniku</numerusform>
+                <numerusform>%n kontrola w rejestrze</numerusform>
+                <numerusform>%n kontrole w rejestrze</numerusform>
+                <numerusform>%n kontroli w rejestrze</numerusform>
             </translation>
         </message>
         <message>
             <source>No checks in the book yet.</source>
-            <translation>W dzienniku nie ma jeszcze kontroli.</translation>
+            <translation>W rejestrze nie ma jeszcze kontroli.</translation>
         </message>
         <message>
             <source>Take &amp;into the estimate</source>
@@ -783,11 +783,11 @@ tor</translation>
         </message>
         <message>
             <source>Choose a compass in the navigator to see its book.</source>
-            <translation>Wybierz kompas w nawigatorze, aby zobaczyć jego dziennik poprawek.</translation>
+            <translation>Wybierz kompas w nawigatorze, aby zobaczyć jego rejestr poprawek.</translation>
         </message>
         <message>
             <source>No verdict yet: the book needs a card in force and checks since it.</source>
-            <translation>Brak jeszcze oceny: potrzebna jest obowiązująca tabela dewiacji i kontrole wykonane po jej wystawieniu.</translation>
+            <translation>Brak jeszcze oceny: potrzebna jest obowiązująca tabela dewiacji i kontrole wykonane po jej wydaniu.</translation>
         </message>
         <message>
             <source>Not recorded: {reason}</source>
@@ -803,7 +803,7 @@ tor</translation>
         </message>
         <message>
             <source>Automatic checks need the feed's magnetic compass heading (HDG or HDM) and the gyro's (HDT or THS), both fresh (Tools → Heading feed…).</source>
-            <translation>Automatyczne kontrole wymagają świeżych odebranych kursów kompasu magnetycznego (HDG lub HDM) i żyrokompasu (HDT lub THS) (Narzędzia → Odbiór kursu…).</translation>
+            <translation>Automatyczne kontrole wymagają aktualnych kursów z łącza NMEA: kompasu magnetycznego (HDG lub HDM) i żyrokompasu (HDT lub THS) (Narzędzia → Łącze NMEA…).</translation>
         </message>
         <message>
             <source>Waiting for a steady heading…</source>
@@ -818,7 +818,7 @@ tor</translation>
         <name>CardReport</name>
         <message>
             <source>Full compensation</source>
-            <translation>Pełna kompensacja dewiacji</translation>
+            <translation>Pełna kompensacja</translation>
         </message>
         <message>
             <source>Single-heading update</source>
@@ -826,7 +826,7 @@ tor</translation>
         </message>
         <message>
             <source>λ determined with the deflector</source>
-            <translation>λ wyznaczona deflektorem</translation>
+            <translation>λ wyznaczony deflektorem</translation>
         </message>
         <message>
             <source>Card issued</source>
@@ -858,7 +858,7 @@ tor</translation>
         </message>
         <message>
             <source>NOT ADJUSTED</source>
-            <translation>NIESKOMPENSOWANY</translation>
+            <translation>BEZ KOMPENSACJI</translation>
         </message>
         <message>
             <source>PROVISIONAL</source>
@@ -882,7 +882,7 @@ tor</translation>
         </message>
         <message>
             <source>The check observation contradicts this card: swing the ship.</source>
-            <translation>Obserwacja kontrolna przeczy tej tabeli: wyznacz dewiację na kursach.</translation>
+            <translation>Obserwacja kontrolna przeczy tej tabeli: wyznacz dewiację na ośmiu kursach.</translation>
         </message>
         <message>
             <source>Largest residual deviation {largest}° exceeds the limit {limit:g}°.</source>
@@ -1002,7 +1002,7 @@ tor</translation>
         </message>
         <message>
             <source>Single-heading updates need λ: determine it with the deflector.</source>
-            <translation>Aktualizacja na jednym kursie wymaga λ: wyznacz ją deflektorem.</translation>
+            <translation>Aktualizacja na jednym kursie wymaga λ: wyznacz go deflektorem.</translation>
         </message>
         <message>
             <source>Fore-and-aft magnets (B)</source>
@@ -1149,7 +1149,7 @@ tor</translation>
         </message>
         <message>
             <source>Correctors</source>
-            <translation>Kompensatory</translation>
+            <translation>Korektory</translation>
         </message>
         <message>
             <source>Fore-and-aft magnets (B):</source>
@@ -1213,7 +1213,7 @@ tor</translation>
         </message>
         <message>
             <source>Compass error book: {message}</source>
-            <translation>Dziennik poprawek kompasu: {message}</translation>
+            <translation>Rejestr poprawek kompasu: {message}</translation>
         </message>
         <message>
             <source>Unfinished: {what} of {started}, not yet a card.</source>
@@ -1241,7 +1241,7 @@ tor</translation>
         </message>
         <message>
             <source>Imported card</source>
-            <translation>Tabela zaimportowana</translation>
+            <translation>Import tabeli</translation>
         </message>
         <message>
             <source>Card {number}: {kind}</source>
@@ -1325,7 +1325,7 @@ tor</translation>
         </message>
         <message>
             <source>⚠ The compass needs adjusting: the card in force was off by up to {off} (tolerance {tol}). The correctors were not moved; this table has B and C as found. The validity is NOT extended.</source>
-            <translation>⚠ Kompas wymaga kompensacji: odchylenie od obowiązującej tabeli do {off} (tolerancja {tol}). Kompensatorów nie przesuwano; ta tabela ma B i C takie, jak wyznaczono. Ważność NIE została przedłużona.</translation>
+            <translation>⚠ Kompas wymaga kompensacji: odchylenie od obowiązującej tabeli do {off} (tolerancja {tol}). Korektorów nie przestawiano; ta tabela ma B i C takie, jak wyznaczono. Ważność NIE została przedłużona.</translation>
         </message>
         <message>
             <source>⚠ The check observation does not confirm the card: swing the ship. The validity is NOT extended.</source>
@@ -1434,7 +1434,7 @@ tor</translation>
         <name>ConditionsBox</name>
         <message>
             <source>Conditions printed on the card</source>
-            <translation>Warunki podawane w tabeli</translation>
+            <translation>Warunki drukowane w tabeli</translation>
         </message>
         <message>
             <source>&amp;Position:</source>
@@ -1519,8 +1519,16 @@ tor</translation>
     <context>
         <name>ConverterWidget</name>
         <message>
+            <source>53 25.8 N 14 33 E</source>
+            <translation>53 25,8 N 14 33 E</translation>
+        </message>
+        <message>
             <source>The ship's position ({example}): the model's variation there is offered</source>
             <translation>Pozycja statku ({example}): proponowana jest deklinacja modelu w tym miejscu</translation>
+        </message>
+        <message>
+            <source>3.5E, 2°30'W</source>
+            <translation>3,5E; 2°30'W</translation>
         </message>
         <message>
             <source>Variation (declination) from the chart: 3.5E, -2, 2°30'W</source>
@@ -1619,6 +1627,85 @@ tor</translation>
         </message>
     </context>
     <context>
+        <name>Demo</name>
+        <message>
+            <source>Demonstration vessel</source>
+            <translation>Statek demonstracyjny</translation>
+        </message>
+        <message>
+            <source>Demo roads, swinging ground</source>
+            <translation>Reda demonstracyjna, poligon dewiacyjny</translation>
+        </message>
+        <message>
+            <source>A. Adjuster (demo)</source>
+            <translation>A. Kompensator (demo)</translation>
+        </message>
+        <message>
+            <source>ashore, 50 m from any iron</source>
+            <translation>na lądzie, 50 m od wszelkiego żelaza</translation>
+        </message>
+        <message>
+            <source>10 cm</source>
+            <translation>10 cm</translation>
+        </message>
+        <message>
+            <source>tray 3 (28 cm below the card)</source>
+            <translation>gniazdo 3 (28 cm poniżej róży)</translation>
+        </message>
+        <message>
+            <source>tray 2 (33 cm below the card)</source>
+            <translation>gniazdo 2 (33 cm poniżej róży)</translation>
+        </message>
+        <message>
+            <source>2 × 12 cm, 31 cm from the card centre</source>
+            <translation>2 × 12 cm, 31 cm od środka róży</translation>
+        </message>
+        <message>
+            <source>15 cm, forward of the binnacle</source>
+            <translation>15 cm, przed kolumną kompasową</translation>
+        </message>
+        <message>
+            <source>1, red end up, 26 cm below the card</source>
+            <translation>1, czerwonym końcem do góry, 26 cm poniżej róży</translation>
+        </message>
+        <message>
+            <source>Demo roads</source>
+            <translation>Reda demonstracyjna</translation>
+        </message>
+        <message>
+            <source>Demonstration data made by the ship simulator.</source>
+            <translation>Dane demonstracyjne z symulatora statku.</translation>
+        </message>
+        <message>
+            <source>{position} (demonstration)</source>
+            <translation>{position} (dane demonstracyjne)</translation>
+        </message>
+        <message>
+            <source>no degaussing; circuits near the binnacle on, as at sea</source>
+            <translation>brak urządzenia demagnetyzującego; obwody przy kompasie włączone jak w morzu</translation>
+        </message>
+        <message>
+            <source>Upright, holds empty, derricks stowed: cargo and heel may change the deviation.</source>
+            <translation>Statek na równej stępce, ładownie puste, bomy złożone: ładunek i przechył mogą zmienić dewiację.</translation>
+        </message>
+        <message>
+            <source>Leading line, port approach (demo)</source>
+            <translation>Nabieżnik na podejściu do portu (demo)</translation>
+        </message>
+        <message>
+            <source>Second officer (demo)</source>
+            <translation>II oficer (demo)</translation>
+        </message>
+        <message>
+            <source>Leading line, port approach</source>
+            <translation>Nabieżnik na podejściu do portu</translation>
+        </message>
+        <message>
+            <source>{record} Demonstration data.</source>
+            <translation>{record} Dane demonstracyjne.</translation>
+        </message>
+    </context>
+    <context>
         <name>DeviationTableWidget</name>
         <message>
             <source>Deviation
@@ -1703,7 +1790,7 @@ tor</translation>
         </message>
         <message>
             <source>check this reading: {deviation:+.1f}° is {miss:.1f}° away from the {predicted:+.1f}° expected here</source>
-            <translation>sprawdź odczyt: {deviation:+.1f}° różni się o {miss:.1f}° od oczekiwanych tu {predicted:+.1f}°</translation>
+            <translation>sprawdź ten odczyt: {deviation:+.1f}° różni się o {miss:.1f}° od oczekiwanych tu {predicted:+.1f}°</translation>
         </message>
         <message>
             <source>the readings scatter by {spread:.2f} ({percent:.1f} %); read again</source>
@@ -1762,7 +1849,7 @@ tor</translation>
         </message>
         <message>
             <source>no fresh heading from the feed</source>
-            <translation>brak świeżego kursu z czujnika</translation>
+            <translation>brak aktualnego kursu z łącza NMEA</translation>
         </message>
         <message>
             <source>gyro reads low → add</source>
@@ -1850,7 +1937,7 @@ tor</translation>
         </message>
         <message>
             <source>where the ship is, as on the chart: 53°25.8'N 014°33.0'E or 53 25.8 N 14 33 E (optional; a celestial bearing needs it). F5: the feed's position</source>
-            <translation>pozycja statku, jak na mapie: 53°25.8'N 014°33.0'E lub 53 25.8 N 14 33 E (opcjonalnie; potrzebna do namiaru ciała niebieskiego). F5: pozycja z czujnika</translation>
+            <translation>pozycja statku, jak na mapie: 53°25,8'N 014°33,0'E lub 53 25,8 N 14 33 E (opcjonalnie; potrzebna do namiaru ciała niebieskiego). F5: pozycja z łącza NMEA</translation>
         </message>
         <message>
             <source>the body whose compass bearing was taken; type to find a star</source>
@@ -1862,7 +1949,7 @@ tor</translation>
         </message>
         <message>
             <source>{example} (F5: the feed's)</source>
-            <translation>{example} (F5: z czujnika)</translation>
+            <translation>{example} (F5: z łącza)</translation>
         </message>
         <message>
             <source>In the field: {advice}.</source>
@@ -1920,7 +2007,7 @@ tor</translation>
         </message>
         <message>
             <source>Heading feed</source>
-            <translation>Odbiór kursu</translation>
+            <translation>Łącze NMEA</translation>
         </message>
         <message>
             <source>Off</source>
@@ -2095,11 +2182,11 @@ tor</translation>
         </message>
         <message>
             <source>suspect</source>
-            <translation>podejrzane</translation>
+            <translation>podejrzany</translation>
         </message>
         <message>
             <source>Observed − fitted (°)</source>
-            <translation>Obserw. − wyrówn. (°)</translation>
+            <translation>Obserw. − dopas. (°)</translation>
         </message>
         <message>
             <source>Residuals of the swing</source>
@@ -2198,9 +2285,9 @@ tor</translation>
         <message numerus="yes">
             <source>; %n suspect reading(s)</source>
             <translation>
-                <numerusform>; %n wątpliwy odczyt</numerusform>
-                <numerusform>; %n wątpliwe odczyty</numerusform>
-                <numerusform>; %n wątpliwych odczytów</numerusform>
+                <numerusform>; %n podejrzany odczyt</numerusform>
+                <numerusform>; %n podejrzane odczyty</numerusform>
+                <numerusform>; %n podejrzanych odczytów</numerusform>
             </translation>
         </message>
         <message>
@@ -2217,11 +2304,11 @@ tor</translation>
         </message>
         <message>
             <source>this compass has no card yet: λ is stored on the card, so start with a full compensation</source>
-            <translation>ten kompas nie ma jeszcze tabeli dewiacji: λ jest zapisany w tabeli, więc zacznij od pełnej kompensacji dewiacji</translation>
+            <translation>ten kompas nie ma jeszcze tabeli dewiacji: λ jest zapisany w tabeli, więc zacznij od pełnej kompensacji</translation>
         </message>
         <message>
             <source>check this reading: {reading:.1f} is {percent:.0f} % from the {expected:.1f} the card expects</source>
-            <translation>sprawdź odczyt: {reading:.1f} różni się o {percent:.0f} % od oczekiwanego wg tabeli {expected:.1f}</translation>
+            <translation>sprawdź ten odczyt: {reading:.1f} różni się o {percent:.0f} % od oczekiwanego wg tabeli {expected:.1f}</translation>
         </message>
         <message>
             <source>Shore readings: read the deflector ashore, away from iron, and enter it</source>
@@ -2257,7 +2344,7 @@ tor</translation>
         </message>
         <message>
             <source>this compass has no card yet: a single-heading update restores a card's B and C, so start with a full compensation</source>
-            <translation>ten kompas nie ma jeszcze tabeli dewiacji: aktualizacja na jednym kursie przywraca B i C tabeli, więc zacznij od pełnej kompensacji dewiacji</translation>
+            <translation>ten kompas nie ma jeszcze tabeli dewiacji: aktualizacja na jednym kursie przywraca B i C tabeli, więc zacznij od pełnej kompensacji</translation>
         </message>
         <message>
             <source>the card has no λ: determine it with the deflector first (λ from the deflector)</source>
@@ -2296,11 +2383,11 @@ tor</translation>
         </message>
         <message>
             <source>the feed's position</source>
-            <translation>pozycja z czujnika</translation>
+            <translation>pozycja z łącza NMEA</translation>
         </message>
         <message>
             <source>{h}, at {where}: a sanity check of the shore reading</source>
-            <translation>{h}, {where}: do sprawdzenia odczytu na brzegu</translation>
+            <translation>{h}, {where}: do sprawdzenia odczytu na lądzie</translation>
         </message>
         <message>
             <source>⚠ Not saved: {reason}. What you typed stays here and is saved as soon as the log can be written.</source>
@@ -2418,11 +2505,11 @@ tor</translation>
         </message>
         <message>
             <source>The deflector ashore (optional)</source>
-            <translation>Deflektor na brzegu (opcjonalnie)</translation>
+            <translation>Deflektor na lądzie (opcjonalnie)</translation>
         </message>
         <message>
             <source>For λ: read the deflector ashore, away from iron; then read it aboard with each heading of the swing. Leave empty to skip.</source>
-            <translation>Dla λ: odczytaj deflektor na brzegu, z dala od żelaza; potem na statku na każdym kursie. Zostaw puste, aby pominąć.</translation>
+            <translation>Dla λ: odczytaj deflektor na lądzie, z dala od żelaza; potem na statku na każdym kursie. Zostaw puste, aby pominąć.</translation>
         </message>
     </context>
     <context>
@@ -2467,7 +2554,7 @@ tor</translation>
         <name>HeadingFeed</name>
         <message>
             <source>heading feed off</source>
-            <translation>odbiór kursu wyłączony</translation>
+            <translation>łącze NMEA wyłączone</translation>
         </message>
         <message>
             <source>cannot listen: {address} port {port} is not an address and port</source>
@@ -2562,9 +2649,9 @@ tor</translation>
         <message numerus="yes">
             <source>The compass error book on {date}: B {b} ± {sb:.2f}°, C {c} ± {sc:.2f}° from %n check(s) (the stars on the plot: its estimate at each check since the card).</source>
             <translation>
-                <numerusform>Dziennik poprawek kompasu na {date}: B {b} ± {sb:.2f}°, C {c} ± {sc:.2f}° z %n kontroli (gwiazdki na wykresie: jego oszacowanie przy każdej kontroli od wydania tabeli).</numerusform>
-                <numerusform>Dziennik poprawek kompasu na {date}: B {b} ± {sb:.2f}°, C {c} ± {sc:.2f}° z %n kontroli (gwiazdki na wykresie: jego oszacowanie przy każdej kontroli od wydania tabeli).</numerusform>
-                <numerusform>Dziennik poprawek kompasu na {date}: B {b} ± {sb:.2f}°, C {c} ± {sc:.2f}° z %n kontroli (gwiazdki na wykresie: jego oszacowanie przy każdej kontroli od wydania tabeli).</numerusform>
+                <numerusform>Rejestr poprawek kompasu na {date}: B {b} ± {sb:.2f}°, C {c} ± {sc:.2f}° z %n kontroli (gwiazdki na wykresie: jego oszacowanie przy każdej kontroli od wydania tabeli).</numerusform>
+                <numerusform>Rejestr poprawek kompasu na {date}: B {b} ± {sb:.2f}°, C {c} ± {sc:.2f}° z %n kontroli (gwiazdki na wykresie: jego oszacowanie przy każdej kontroli od wydania tabeli).</numerusform>
+                <numerusform>Rejestr poprawek kompasu na {date}: B {b} ± {sb:.2f}°, C {c} ± {sc:.2f}° z %n kontroli (gwiazdki na wykresie: jego oszacowanie przy każdej kontroli od wydania tabeli).</numerusform>
             </translation>
         </message>
         <message>
@@ -2696,7 +2783,7 @@ tor</translation>
         </message>
         <message>
             <source>no checks to use: every check is excluded or there are none</source>
-            <translation>brak kontroli do użycia: wszystkie są wykluczone albo ich nie ma</translation>
+            <translation>brak kontroli do użycia: wszystkie są wyłączone albo ich nie ma</translation>
         </message>
         <message>
             <source>{count} check(s) on {headings} cannot separate B and C: a deviation check on another heading is needed</source>
@@ -2728,19 +2815,19 @@ tor</translation>
         </message>
         <message>
             <source>the card is damaged in the compass log: on compass heading {heading:03.0f}° its coefficients give {now:+.2f}° where the card was issued with {sealed:+.2f}°. It is not shown or printed; restore a backup (File → Restore from backup) or import the card again</source>
-            <translation>tabela dewiacji jest uszkodzona w dzienniku kompasu: na KK {heading:03.0f}° jej współczynniki dają {now:+.2f}°, a wystawiono ją z {sealed:+.2f}°. Nie jest pokazywana ani drukowana; przywróć kopię zapasową (Plik → Przywróć z kopii zapasowej) lub zaimportuj tabelę ponownie</translation>
+            <translation>tabela dewiacji jest uszkodzona w dzienniku kompasu: na KK {heading:03.0f}° jej współczynniki dają {now:+.2f}°, a wydano ją z {sealed:+.2f}°. Nie jest pokazywana ani drukowana; przywróć kopię zapasową (Plik → Przywróć z kopii zapasowej) lub zaimportuj tabelę ponownie</translation>
         </message>
         <message>
             <source>{what} is damaged in the compass log: on compass heading {heading:03.0f}° its coefficients give {now:+.2f}° where the card was issued with {sealed:+.2f}°. It is not shown or printed; restore a backup (File → Restore from backup) or import the card again</source>
-            <translation>{what}: uszkodzona w dzienniku kompasu: na KK {heading:03.0f}° jej współczynniki dają {now:+.2f}°, a wystawiono ją z {sealed:+.2f}°. Nie jest pokazywana ani drukowana; przywróć kopię zapasową (Plik → Przywróć z kopii zapasowej) lub zaimportuj tabelę ponownie</translation>
+            <translation>{what}: uszkodzona w dzienniku kompasu: na KK {heading:03.0f}° jej współczynniki dają {now:+.2f}°, a wydano ją z {sealed:+.2f}°. Nie jest pokazywana ani drukowana; przywróć kopię zapasową (Plik → Przywróć z kopii zapasowej) lub zaimportuj tabelę ponownie</translation>
         </message>
         <message>
             <source>the card is damaged in the compass log: on magnetic heading {heading:03.0f}° its coefficients give {now:+.2f}° where the card was issued with {sealed:+.2f}°. It is not shown or printed; restore a backup (File → Restore from backup) or import the card again</source>
-            <translation>tabela dewiacji jest uszkodzona w dzienniku kompasu: na KM {heading:03.0f}° jej współczynniki dają {now:+.2f}°, a wystawiono ją z {sealed:+.2f}°. Nie jest pokazywana ani drukowana; przywróć kopię zapasową (Plik → Przywróć z kopii zapasowej) lub zaimportuj tabelę ponownie</translation>
+            <translation>tabela dewiacji jest uszkodzona w dzienniku kompasu: na KM {heading:03.0f}° jej współczynniki dają {now:+.2f}°, a wydano ją z {sealed:+.2f}°. Nie jest pokazywana ani drukowana; przywróć kopię zapasową (Plik → Przywróć z kopii zapasowej) lub zaimportuj tabelę ponownie</translation>
         </message>
         <message>
             <source>{what} is damaged in the compass log: on magnetic heading {heading:03.0f}° its coefficients give {now:+.2f}° where the card was issued with {sealed:+.2f}°. It is not shown or printed; restore a backup (File → Restore from backup) or import the card again</source>
-            <translation>{what}: uszkodzona w dzienniku kompasu: na KM {heading:03.0f}° jej współczynniki dają {now:+.2f}°, a wystawiono ją z {sealed:+.2f}°. Nie jest pokazywana ani drukowana; przywróć kopię zapasową (Plik → Przywróć z kopii zapasowej) lub zaimportuj tabelę ponownie</translation>
+            <translation>{what}: uszkodzona w dzienniku kompasu: na KM {heading:03.0f}° jej współczynniki dają {now:+.2f}°, a wydano ją z {sealed:+.2f}°. Nie jest pokazywana ani drukowana; przywróć kopię zapasową (Plik → Przywróć z kopii zapasowej) lub zaimportuj tabelę ponownie</translation>
         </message>
         <message>
             <source>the card is damaged in the compass log: {damage}. It is not shown or printed; restore a backup (File → Restore from backup) or import the card again</source>
@@ -2860,7 +2947,7 @@ tor</translation>
         </message>
         <message>
             <source>{value:g}° is not a deviation coefficient (they lie within ±{limit:g}°); write degrees, like 2.5</source>
-            <translation>{value:g}° nie jest współczynnikiem dewiacji (mieszczą się w ±{limit:g}°); wpisz stopnie, np. 2.5</translation>
+            <translation>{value:g}° nie jest współczynnikiem dewiacji (mieszczą się w ±{limit:g}°); wpisz stopnie, np. 2,5</translation>
         </message>
         <message>
             <source>λ must be positive, got {value:g}</source>
@@ -2868,7 +2955,7 @@ tor</translation>
         </message>
         <message>
             <source>λ = {value:g} is not a shielding coefficient (they lie near 0.7–1.0)</source>
-            <translation>λ = {value:g} nie jest współczynnikiem ekranowania (leży w pobliżu 0.7–1.0)</translation>
+            <translation>λ = {value:g} nie jest współczynnikiem ekranowania (leży w pobliżu 0,7–1,0)</translation>
         </message>
         <message>
             <source>{value:g} is not a deflector reading (at most {limit:g}); write it like {example}</source>
@@ -2900,11 +2987,11 @@ tor</translation>
         </message>
         <message>
             <source>{value:g}° is not the error of a deviation reading (at most {limit:g}°); write it like 0.5</source>
-            <translation>{value:g}° nie jest błędem odczytu dewiacji (najwyżej {limit:g}°); wpisz np. 0.5</translation>
+            <translation>{value:g}° nie jest błędem odczytu dewiacji (najwyżej {limit:g}°); wpisz np. 0,5</translation>
         </message>
         <message>
             <source>{value:g} is not a relative error (write 1 % as 0.01)</source>
-            <translation>{value:g} nie jest błędem względnym (1 % zapisz jako 0.01)</translation>
+            <translation>{value:g} nie jest błędem względnym (1 % zapisz jako 0,01)</translation>
         </message>
         <message>
             <source>a number of {digits} digits is far too large; check the value</source>
@@ -3252,7 +3339,7 @@ tor</translation>
         </message>
         <message>
             <source>is not a record of corrector positions: {reason}</source>
-            <translation>nie jest zapisem położenia kompensatorów: {reason}</translation>
+            <translation>nie jest zapisem położenia korektorów: {reason}</translation>
         </message>
         <message>
             <source>is not a deviation card: {reason}</source>
@@ -3312,7 +3399,7 @@ tor</translation>
         </message>
         <message>
             <source>{value:g}° is not a deviation coefficient; write degrees, like 2.5</source>
-            <translation>{value:g}° nie jest współczynnikiem dewiacji; wpisz stopnie, np. 2.5</translation>
+            <translation>{value:g}° nie jest współczynnikiem dewiacji; wpisz stopnie, np. 2,5</translation>
         </message>
         <message>
             <source>{value:g} is outside {low:g}–{high:g} for the horizontal intensity H in µT; write it like {example}</source>
@@ -4287,7 +4374,7 @@ tor</translation>
         </message>
         <message>
             <source>compass error book</source>
-            <translation>dziennik poprawek kompasu</translation>
+            <translation>rejestr poprawek kompasu</translation>
         </message>
         <message>
             <source>deflector ashore</source>
@@ -4475,11 +4562,11 @@ tor</translation>
         </message>
         <message>
             <source>Compass error &amp;book</source>
-            <translation>D&amp;ziennik poprawek</translation>
+            <translation>Rejestr &amp;poprawek</translation>
         </message>
         <message>
             <source>Converter</source>
-            <translation>Przeliczanie kursów</translation>
+            <translation>Przelicznik</translation>
         </message>
         <message>
             <source>Compass log: {folder}</source>
@@ -4515,15 +4602,15 @@ tor</translation>
         </message>
         <message>
             <source>Print survey &amp;report…</source>
-            <translation>Drukuj &amp;raport z prac…</translation>
+            <translation>Drukuj p&amp;rotokół prac…</translation>
         </message>
         <message>
             <source>Save survey report as PD&amp;F…</source>
-            <translation>Zapisz raport jako PD&amp;F…</translation>
+            <translation>Zapisz protokół jako PD&amp;F…</translation>
         </message>
         <message>
             <source>Restore from &amp;backup…</source>
-            <translation>Przywróć z &amp;kopii…</translation>
+            <translation>Przywróć z &amp;kopii zapasowej…</translation>
         </message>
         <message>
             <source>Put a backup of the compass log back in its place</source>
@@ -4599,7 +4686,7 @@ tor</translation>
         </message>
         <message>
             <source>&amp;Heading feed…</source>
-            <translation>Źródło &amp;kursu…</translation>
+            <translation>Łącze &amp;NMEA…</translation>
         </message>
         <message>
             <source>&amp;Help</source>
@@ -4631,7 +4718,7 @@ tor</translation>
         </message>
         <message>
             <source>Compass error book</source>
-            <translation>Dziennik poprawek kompasu</translation>
+            <translation>Rejestr poprawek kompasu</translation>
         </message>
         <message>
             <source>{vessel} — {compass}</source>
@@ -4727,7 +4814,7 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source>Restore from backup</source>
-            <translation>Przywracanie z kopii</translation>
+            <translation>Przywracanie z kopii zapasowej</translation>
         </message>
         <message>
             <source>There is no backup of the compass log yet.</source>
@@ -4759,7 +4846,7 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source>Save the survey report as PDF</source>
-            <translation>Zapisz raport z prac jako PDF</translation>
+            <translation>Zapisz protokół prac jako PDF</translation>
         </message>
         <message>
             <source>Accuracy of a single-heading update</source>
@@ -4771,19 +4858,19 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source>Save the compass error book as PDF</source>
-            <translation>Zapisz dziennik poprawek kompasu jako PDF</translation>
+            <translation>Zapisz rejestr poprawek kompasu jako PDF</translation>
         </message>
         <message>
             <source>New card from the book issued on {date} (B {b}, C {c}).</source>
-            <translation>Nowa tabela z dziennika wydana {date} (B {b}, C {c}).</translation>
+            <translation>Nowa tabela z rejestru wydana {date} (B {b}, C {c}).</translation>
         </message>
         <message>
             <source>New card from the book</source>
-            <translation>Nowa tabela z dziennika</translation>
+            <translation>Nowa tabela z rejestru</translation>
         </message>
         <message>
             <source>Issue a new card with B {b} and C {c} as the book finds them?</source>
-            <translation>Wydać nową tabelę z B {b} i C {c}, jak wyznacza je dziennik?</translation>
+            <translation>Wydać nową tabelę z B {b} i C {c}, jak wyznacza je rejestr?</translation>
         </message>
         <message>
             <source>&amp;Issue the card</source>
@@ -4942,11 +5029,11 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         <name>ReadingsPage</name>
         <message>
             <source>The deflector ashore</source>
-            <translation>Deflektor na brzegu</translation>
+            <translation>Deflektor na lądzie</translation>
         </message>
         <message>
             <source>Read the deflector ashore, away from any iron, as many times as you like; the readings are averaged.</source>
-            <translation>Odczytuj deflektor na brzegu, z dala od żelaza, dowolną liczbę razy; odczyty są uśredniane.</translation>
+            <translation>Odczytuj deflektor na lądzie, z dala od żelaza, dowolną liczbę razy; odczyty są uśredniane.</translation>
         </message>
         <message>
             <source>&amp;Add reading</source>
@@ -4954,7 +5041,7 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source>Shore &amp;reading(s):</source>
-            <translation>&amp;Odczyt(y) na brzegu:</translation>
+            <translation>&amp;Odczyt(y) na lądzie:</translation>
         </message>
         <message>
             <source>Entered (time)</source>
@@ -4971,17 +5058,17 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         <message numerus="yes">
             <source>Shore: mean {mean:.2f} of %n reading(s), spread {spread:.2f}.</source>
             <translation>
-                <numerusform>Na brzegu: średnia {mean:.2f} z %n odczytu, rozrzut {spread:.2f}.</numerusform>
-                <numerusform>Na brzegu: średnia {mean:.2f} z %n odczytów, rozrzut {spread:.2f}.</numerusform>
-                <numerusform>Na brzegu: średnia {mean:.2f} z %n odczytów, rozrzut {spread:.2f}.</numerusform>
+                <numerusform>Na lądzie: średnia {mean:.2f} z %n odczytu, rozrzut {spread:.2f}.</numerusform>
+                <numerusform>Na lądzie: średnia {mean:.2f} z %n odczytów, rozrzut {spread:.2f}.</numerusform>
+                <numerusform>Na lądzie: średnia {mean:.2f} z %n odczytów, rozrzut {spread:.2f}.</numerusform>
             </translation>
         </message>
         <message numerus="yes">
             <source>Shore: mean {mean:.2f} of %n reading(s).</source>
             <translation>
-                <numerusform>Na brzegu: średnia {mean:.2f} z %n odczytu.</numerusform>
-                <numerusform>Na brzegu: średnia {mean:.2f} z %n odczytów.</numerusform>
-                <numerusform>Na brzegu: średnia {mean:.2f} z %n odczytów.</numerusform>
+                <numerusform>Na lądzie: średnia {mean:.2f} z %n odczytu.</numerusform>
+                <numerusform>Na lądzie: średnia {mean:.2f} z %n odczytów.</numerusform>
+                <numerusform>Na lądzie: średnia {mean:.2f} z %n odczytów.</numerusform>
             </translation>
         </message>
     </context>
@@ -5053,7 +5140,7 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source>The check observation does NOT confirm the card: swing the ship. Validity not extended.</source>
-            <translation>Obserwacja kontrolna NIE potwierdza tabeli: wyznacz dewiację na kursach. Ważność nieprzedłużona.</translation>
+            <translation>Obserwacja kontrolna NIE potwierdza tabeli: wyznacz dewiację na ośmiu kursach. Ważność nieprzedłużona.</translation>
         </message>
     </context>
     <context>
@@ -5261,7 +5348,7 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source>Compass survey report: {kind}</source>
-            <translation>Sprawozdanie z prac dewiacyjnych: {kind}</translation>
+            <translation>Protokół prac dewiacyjnych: {kind}</translation>
         </message>
         <message>
             <source>Vessel {name}</source>
@@ -5385,7 +5472,7 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source>Fit of the residual swing</source>
-            <translation>Wyrównanie dewiacji resztkowej</translation>
+            <translation>Dopasowanie dewiacji resztkowej</translation>
         </message>
         <message>
             <source>No residual swing was observed.</source>
@@ -5393,7 +5480,7 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source>The swing cannot be fitted: {error}.</source>
-            <translation>Obserwacji nie można wyrównać: {error}.</translation>
+            <translation>Obserwacji nie można dopasować: {error}.</translation>
         </message>
         <message>
             <source>Exact</source>
@@ -5429,7 +5516,7 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source>Fitted</source>
-            <translation>Wyrówn.</translation>
+            <translation>Dopas.</translation>
         </message>
         <message>
             <source>Residual</source>
@@ -5453,15 +5540,15 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source>λ exact (eq. 4) = {lam:.4f}{std}; by the seed's mean ΣH_k/(nH) = {mean:.4f} ({error:+.2f} %).</source>
-            <translation>λ dokładna (wz. 4) = {lam:.4f}{std}; ze średniej ΣH_k/(nH) = {mean:.4f} ({error:+.2f} %).</translation>
+            <translation>λ dokładny (wz. 4) = {lam:.4f}{std}; ze średniej ΣH_k/(nH) = {mean:.4f} ({error:+.2f} %).</translation>
         </message>
         <message>
             <source>Known well enough for single-heading updates (needs {needs:.1f} %).</source>
-            <translation>Znana wystarczająco dokładnie do aktualizacji na jednym kursie (wymagane {needs:.1f} %).</translation>
+            <translation>Znany wystarczająco dokładnie do aktualizacji na jednym kursie (wymagane {needs:.1f} %).</translation>
         </message>
         <message>
             <source>NOT known well enough for single-heading updates (needs {needs:.1f} %).</source>
-            <translation>Znana NIEwystarczająco dokładnie do aktualizacji na jednym kursie (wymagane {needs:.1f} %).</translation>
+            <translation>Znany NIEwystarczająco dokładnie do aktualizacji na jednym kursie (wymagane {needs:.1f} %).</translation>
         </message>
         <message>
             <source>B and C on one heading</source>
@@ -5531,7 +5618,7 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         <name>UpdateWizard</name>
         <message>
             <source>Prefilled from the book's check of {utc}: check the values, they are from then.</source>
-            <translation>Wypełniono z kontroli w dzienniku z {utc}: sprawdź wartości, pochodzą z tamtego czasu.</translation>
+            <translation>Wypełniono z kontroli w rejestrze z {utc}: sprawdź wartości, pochodzą z tamtego czasu.</translation>
         </message>
         <message>
             <source>{c}: no change needed.</source>
@@ -5539,11 +5626,11 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source>&lt;b&gt;{c}: reduce by {amount}&lt;/b&gt; (Δ{c} = {delta}).</source>
-            <translation>&lt;b&gt;{c}: zmniejszyć o {amount}&lt;/b&gt; (Δ{c} = {delta}).</translation>
+            <translation>&lt;b&gt;{c}: zmniejsz o {amount}&lt;/b&gt; (Δ{c} = {delta}).</translation>
         </message>
         <message>
             <source>&lt;b&gt;{c}: increase by {amount}&lt;/b&gt; (Δ{c} = {delta}).</source>
-            <translation>&lt;b&gt;{c}: zwiększyć o {amount}&lt;/b&gt; (Δ{c} = {delta}).</translation>
+            <translation>&lt;b&gt;{c}: zwiększ o {amount}&lt;/b&gt; (Δ{c} = {delta}).</translation>
         </message>
         <message>
             <source>With a corrector scale in degrees: lower its reading by {amount}.</source>
@@ -5617,7 +5704,7 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source>From the compass error book: {checks} of {span} (ids {ids}), B and C re-estimated (B {b} ± {std_b:.2f}°, C {c} ± {std_c:.2f}°); A, D, E and λ from card {number} of {issued}.</source>
-            <translation>Z dziennika poprawek kompasu: {checks} z {span} (nr {ids}), B i C oszacowane ponownie (B {b} ± {std_b:.2f}°, C {c} ± {std_c:.2f}°); A, D, E i λ z tabeli {number} z {issued}.</translation>
+            <translation>Z rejestru poprawek kompasu: {checks} z {span} (nr {ids}), B i C oszacowane ponownie (B {b} ± {std_b:.2f}°, C {c} ± {std_c:.2f}°); A, D, E i λ z tabeli {number} z {issued}.</translation>
         </message>
         <message numerus="yes">
             <source>%n check(s)</source>
@@ -5663,15 +5750,15 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source>Move the B and C correctors; the ship stays on the same heading.</source>
-            <translation>Przesuń korektory B i C; statek pozostaje na tym samym kursie.</translation>
+            <translation>Przestaw korektory B i C; statek pozostaje na tym samym kursie.</translation>
         </message>
         <message>
             <source>I &amp;moved the correctors as asked</source>
-            <translation>&amp;Przesunąłem korektory zgodnie z instrukcją</translation>
+            <translation>Korektory &amp;przestawione zgodnie z poleceniem</translation>
         </message>
         <message>
             <source>I &amp;cannot move them now: a table with B and C as found (compass needs adjusting, validity not extended)</source>
-            <translation>&amp;Nie mogę ich teraz przesunąć: tabela z wyznaczonymi B i C (kompas wymaga kompensacji, ważność nieprzedłużona)</translation>
+            <translation>&amp;Nie mogę ich teraz przestawić: tabela z wyznaczonymi B i C (kompas wymaga kompensacji, ważność nieprzedłużona)</translation>
         </message>
         <message>
             <source>watch the compass: this corrector moves it most on this heading</source>
@@ -5706,7 +5793,7 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source>On each heading: steady on the magnetic heading, observe, then move the corrector as asked.</source>
-            <translation>Na każdym kursie: ustal się na kursie magnetycznym, wyznacz dewiację, potem przesuń korektor zgodnie z instrukcją.</translation>
+            <translation>Na każdym kursie: ustal się na kursie magnetycznym, wyznacz dewiację, potem przestaw korektor zgodnie z poleceniem.</translation>
         </message>
         <message>
             <source>&amp;Record the deviation</source>
@@ -5722,7 +5809,7 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source>Corrector &amp;not moved</source>
-            <translation>Korektor &amp;nieprzesunięty</translation>
+            <translation>Korektor &amp;nieprzestawiony</translation>
         </message>
         <message>
             <source>S&amp;kip the rest of the sequence</source>
@@ -5778,7 +5865,7 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source>not moved</source>
-            <translation>nieprzesunięty</translation>
+            <translation>nieprzestawiony</translation>
         </message>
         <message>
             <source>yes</source>
@@ -5937,7 +6024,7 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source>Suspect</source>
-            <translation>Wątpliwa</translation>
+            <translation>Podejrzany</translation>
         </message>
         <message>
             <source>Coefficient</source>
@@ -5961,11 +6048,11 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source>⚠ The deflector was not read: the card carries over λ = {lam:.4f} from the card of {date}. If the spheres or the Flinders bar were moved, determine λ anew (Compass → λ from the deflector).</source>
-            <translation>⚠ Deflektora nie odczytano: tabela przejmuje λ = {lam:.4f} z tabeli z {date}. Jeśli kule lub pręt Flindersa przesuwano, wyznacz λ na nowo (Kompas → λ z deflektora).</translation>
+            <translation>⚠ Deflektora nie odczytano: tabela przejmuje λ = {lam:.4f} z tabeli z {date}. Jeśli kule lub pręt Flindersa przestawiano, wyznacz λ na nowo (Kompas → λ z deflektora).</translation>
         </message>
         <message>
             <source>⚠ No λ: the deflector was not read, so the card will have no λ. Single-heading updates need it: determine it now (Back to the shore page and read the deflector with each heading), or later with Compass → λ from the deflector.</source>
-            <translation>⚠ Brak λ: deflektora nie odczytano, więc tabela nie będzie miała λ. Jest potrzebna do aktualizacji na jednym kursie: wyznacz ją teraz („Wstecz” do strony brzegu i odczytuj deflektor na każdym kursie) lub później: Kompas → λ z deflektora.</translation>
+            <translation>⚠ Brak λ: deflektora nie odczytano, więc tabela nie będzie miała λ. Jest on potrzebny do aktualizacji na jednym kursie: wyznacz go teraz („Wstecz” do strony lądu i odczytuj deflektor na każdym kursie) lub później: Kompas → λ z deflektora.</translation>
         </message>
         <message numerus="yes">
             <source>σ of one deviation {sigma:.2f}° (%n degree(s) of freedom)</source>
@@ -5981,7 +6068,7 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source>suspect</source>
-            <translation>wątpliwa</translation>
+            <translation>podejrzany</translation>
         </message>
     </context>
     <context>
@@ -6012,7 +6099,7 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source>Error of the deflector ashore (%)</source>
-            <translation>Błąd deflektora na brzegu (%)</translation>
+            <translation>Błąd deflektora na lądzie (%)</translation>
         </message>
         <message>
             <source>Error of λ (%)</source>
@@ -6027,7 +6114,7 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source>By the exact fit of the readings (with the deviations), and by the simplified formula: the mean of the readings aboard over the reading ashore.</source>
-            <translation>Z dokładnego dopasowania odczytów (z dewiacjami) oraz ze wzoru uproszczonego: średni odczyt na statku podzielony przez odczyt na brzegu.</translation>
+            <translation>Z dokładnego dopasowania odczytów (z dewiacjami) oraz ze wzoru uproszczonego: średni odczyt na statku podzielony przez odczyt na lądzie.</translation>
         </message>
         <message>
             <source>Compass heading</source>
@@ -6035,23 +6122,23 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source>Deflector aboard / ashore</source>
-            <translation>Deflektor: statek / brzeg</translation>
+            <translation>Deflektor: statek / ląd</translation>
         </message>
         <message>
             <source>&lt;b&gt;Known well enough&lt;/b&gt; for single-heading updates (better than {limit:.1f} %).</source>
-            <translation>&lt;b&gt;Znana dość dokładnie&lt;/b&gt; do aktualizacji na jednym kursie (lepiej niż {limit:.1f} %).</translation>
+            <translation>&lt;b&gt;Znany wystarczająco dokładnie&lt;/b&gt; do aktualizacji na jednym kursie (lepiej niż {limit:.1f} %).</translation>
         </message>
         <message>
             <source>&lt;b&gt;Not known well enough&lt;/b&gt; for single-heading updates (needs {limit:.1f} %): read the deflector again, more carefully, or on more headings.</source>
-            <translation>&lt;b&gt;Znana niedość dokładnie&lt;/b&gt; do aktualizacji na jednym kursie (potrzeba {limit:.1f} %): odczytaj deflektor ponownie, staranniej lub na większej liczbie kursów.</translation>
+            <translation>&lt;b&gt;Znany niewystarczająco dokładnie&lt;/b&gt; do aktualizacji na jednym kursie (potrzeba {limit:.1f} %): odczytaj deflektor ponownie, staranniej lub na większej liczbie kursów.</translation>
         </message>
         <message>
             <source>Deflector ashore: {shore:.2f}, spread {s:.2f}</source>
-            <translation>Deflektor na brzegu: {shore:.2f}, rozrzut {s:.2f}</translation>
+            <translation>Deflektor na lądzie: {shore:.2f}, rozrzut {s:.2f}</translation>
         </message>
         <message>
             <source>Deflector ashore: {shore:.2f}</source>
-            <translation>Deflektor na brzegu: {shore:.2f}</translation>
+            <translation>Deflektor na lądzie: {shore:.2f}</translation>
         </message>
         <message>
             <source>λ exact = &lt;b&gt;{lam:.4f}&lt;/b&gt;{std}</source>
@@ -6059,7 +6146,7 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source>λ by the simplified formula (mean aboard / ashore) = {mean:.4f} (differs by {diff:+.2f} %)</source>
-            <translation>λ ze wzoru uproszczonego (średnia na statku / brzeg) = {mean:.4f} (różni się o {diff:+.2f} %)</translation>
+            <translation>λ ze wzoru uproszczonego (średnia na statku / ląd) = {mean:.4f} (różni się o {diff:+.2f} %)</translation>
         </message>
         <message>
             <source>B and C found</source>
@@ -6099,11 +6186,11 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source>Expected error of the deviation after the update: ± {M:.2f}°. Deflector aboard / (λ × ashore) = {ratio:.4f}.</source>
-            <translation>Oczekiwany błąd dewiacji po aktualizacji: ± {M:.2f}°. Deflektor na statku / (λ × brzeg) = {ratio:.4f}.</translation>
+            <translation>Oczekiwany błąd dewiacji po aktualizacji: ± {M:.2f}°. Deflektor na statku / (λ × ląd) = {ratio:.4f}.</translation>
         </message>
         <message>
             <source>&lt;b&gt;Within tolerance:&lt;/b&gt; if nothing is moved the card is off by at most {change:.1f}° (tolerance {tol:g}°). No adjustment; unless a check observation contradicts it, the card's validity is extended.</source>
-            <translation>&lt;b&gt;W granicach tolerancji:&lt;/b&gt; jeśli niczego nie przesuwać, tabela odbiega najwyżej o {change:.1f}° (tolerancja {tol:g}°). Bez kompensacji; jeśli obserwacja kontrolna temu nie przeczy, ważność tabeli zostaje przedłużona.</translation>
+            <translation>&lt;b&gt;W granicach tolerancji:&lt;/b&gt; jeśli niczego się nie przestawi, tabela odbiega najwyżej o {change:.1f}° (tolerancja {tol:g}°). Bez kompensacji; jeśli obserwacja kontrolna temu nie przeczy, ważność tabeli zostaje przedłużona.</translation>
         </message>
         <message>
             <source>&lt;b&gt;Beyond tolerance:&lt;/b&gt; the card is off by up to {change:.1f}° (tolerance {tol:g}°). Restore B and C with the correctors on the next page; the card's validity is extended only when a check observation confirms the restored card.</source>
@@ -6111,22 +6198,22 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source> The change is within twice its own expected error: it may be measurement error — observe again (on another heading, or with better readings) before moving the correctors.</source>
-            <translation> Zmiana mieści się w podwójnym własnym błędzie oczekiwanym: może to być błąd pomiaru — powtórz obserwację (na innym kursie lub z dokładniejszymi odczytami), zanim przesuniesz korektory.</translation>
+            <translation> Zmiana mieści się w podwójnym własnym błędzie oczekiwanym: może to być błąd pomiaru — powtórz obserwację (na innym kursie lub z dokładniejszymi odczytami), zanim przestawisz korektory.</translation>
         </message>
     </context>
     <context>
         <name>_Shore</name>
         <message>
             <source>The deflector ashore</source>
-            <translation>Deflektor na brzegu</translation>
+            <translation>Deflektor na lądzie</translation>
         </message>
         <message>
             <source>Read the same deflector ashore, away from any iron. Several readings are averaged.</source>
-            <translation>Odczytaj ten sam deflektor na brzegu, z dala od żelaza. Kilka odczytów jest uśrednianych.</translation>
+            <translation>Odczytaj ten sam deflektor na lądzie, z dala od żelaza. Kilka odczytów jest uśrednianych.</translation>
         </message>
         <message>
             <source>Shore &amp;readings:</source>
-            <translation>&amp;Odczyty na brzegu:</translation>
+            <translation>&amp;Odczyty na lądzie:</translation>
         </message>
     </context>
     <context>
@@ -6141,15 +6228,15 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source>full</source>
-            <translation>pełna</translation>
+            <translation>pełna kompensacja</translation>
         </message>
         <message>
             <source>update</source>
-            <translation>aktualizacja</translation>
+            <translation>aktualizacja na jednym kursie</translation>
         </message>
         <message>
             <source>lambda</source>
-            <translation>λ</translation>
+            <translation>λ z deflektora</translation>
         </message>
         <message>
             <source>imported</source>
@@ -6181,7 +6268,7 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source>not determined</source>
-            <translation>niewyznaczona</translation>
+            <translation>niewyznaczony</translation>
         </message>
         <message>
             <source>&lt;b&gt;{vessel}&lt;/b&gt; — {compass}&lt;br&gt;Card of {date}; λ now {lam}.</source>
@@ -6228,7 +6315,7 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source>B, C by the compass error book</source>
-            <translation>B, C z dziennika poprawek kompasu</translation>
+            <translation>B, C z rejestru poprawek kompasu</translation>
         </message>
         <message numerus="yes">
             <source>card %n day(s) old</source>
@@ -6291,23 +6378,23 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
         <message>
             <source>Heading feed: off, UDP or a serial port</source>
-            <translation>Źródło kursu: wył., UDP lub port szeregowy</translation>
+            <translation>Łącze NMEA: wył., UDP lub port szeregowy</translation>
         </message>
         <message>
             <source>Heading feed: UDP port</source>
-            <translation>Źródło kursu: port UDP</translation>
+            <translation>Łącze NMEA: port UDP</translation>
         </message>
         <message>
             <source>Heading feed: address to listen on, or an IEC 61162-450 multicast group</source>
-            <translation>Źródło kursu: adres nasłuchu lub grupa multicast IEC 61162-450</translation>
+            <translation>Łącze NMEA: adres nasłuchu lub grupa multicast IEC 61162-450</translation>
         </message>
         <message>
             <source>Heading feed: serial port</source>
-            <translation>Źródło kursu: port szeregowy</translation>
+            <translation>Łącze NMEA: port szeregowy</translation>
         </message>
         <message>
             <source>Heading feed: baud rate (4800 for NMEA 0183, 38400 for high speed)</source>
-            <translation>Źródło kursu: szybkość, bod (4800 dla NMEA 0183, 38400 dla dużej szybkości)</translation>
+            <translation>Łącze NMEA: szybkość, bod (4800 dla NMEA 0183, 38400 dla dużej szybkości)</translation>
         </message>
         <message>
             <source>Send the corrected heading (HDT from the magnetic compass)</source>

@@ -132,7 +132,7 @@
         </message>
         <message>
             <source>no fresh position from the feed: the variation is not known</source>
-            <translation>нет свежих координат от датчиков: склонение неизвестно</translation>
+            <translation>нет свежего места от датчиков: склонение неизвестно</translation>
         </message>
         <message>
             <source>no check: {error}</source>
@@ -392,7 +392,7 @@ The log as it is now is backed up first: restoring that backup undoes this.</sou
         </message>
         <message>
             <source>deviation typed</source>
-            <translation>девиация введена</translation>
+            <translation>введена вручную</translation>
         </message>
         <message>
             <source>celestial</source>
@@ -504,7 +504,7 @@ ence</source>
         </message>
         <message>
             <source>full</source>
-            <translation>полное уничтожение</translation>
+            <translation>полное уничтожение девиации</translation>
         </message>
         <message>
             <source>update</source>
@@ -520,7 +520,7 @@ ence</source>
         </message>
         <message>
             <source>Card in force: none — the checks are printed without the card's deviation.</source>
-            <translation>Действующая таблица девиации: нет — наблюдения напечатаны без девиации по таблице.</translation>
+            <translation>Действующая таблица девиации: нет — проверки напечатаны без девиации по таблице.</translation>
         </message>
         <message>
             <source>Card in force: card {number} of {date} ({kind})</source>
@@ -537,9 +537,9 @@ ence</source>
         <message numerus="yes">
             <source>From %n check(s): B {B} ± {std_B:.2f}°, C {C} ± {std_C:.2f}° (correlation {corr:+.2f}); since the card ΔB {dB}, ΔC {dC}; its table off by up to {change:.1f}° (tolerance {tolerance:g}°).</source>
             <translation>
-                <numerusform>По %n наблюдению: B {B} ± {std_B:.2f}°, C {C} ± {std_C:.2f}° (корреляция {corr:+.2f}); с момента составления таблицы ΔB {dB}, ΔC {dC}; таблица расходится до {change:.1f}° (допуск {tolerance:g}°).</numerusform>
-                <numerusform>По %n наблюдениям: B {B} ± {std_B:.2f}°, C {C} ± {std_C:.2f}° (корреляция {corr:+.2f}); с момента составления таблицы ΔB {dB}, ΔC {dC}; таблица расходится до {change:.1f}° (допуск {tolerance:g}°).</numerusform>
-                <numerusform>По %n наблюдениям: B {B} ± {std_B:.2f}°, C {C} ± {std_C:.2f}° (корреляция {corr:+.2f}); с момента составления таблицы ΔB {dB}, ΔC {dC}; таблица расходится до {change:.1f}° (допуск {tolerance:g}°).</numerusform>
+                <numerusform>По %n проверке: B {B} ± {std_B:.2f}°, C {C} ± {std_C:.2f}° (корреляция {corr:+.2f}); с момента составления таблицы ΔB {dB}, ΔC {dC}; таблица расходится до {change:.1f}° (допуск {tolerance:g}°).</numerusform>
+                <numerusform>По %n проверкам: B {B} ± {std_B:.2f}°, C {C} ± {std_C:.2f}° (корреляция {corr:+.2f}); с момента составления таблицы ΔB {dB}, ΔC {dC}; таблица расходится до {change:.1f}° (допуск {tolerance:g}°).</numerusform>
+                <numerusform>По %n проверкам: B {B} ± {std_B:.2f}°, C {C} ± {std_C:.2f}° (корреляция {corr:+.2f}); с момента составления таблицы ΔB {dB}, ΔC {dC}; таблица расходится до {change:.1f}° (допуск {tolerance:g}°).</numerusform>
             </translation>
         </message>
         <message>
@@ -553,9 +553,9 @@ ence</source>
         <message numerus="yes">
             <source>%n check(s) of {first} to {last}</source>
             <translation>
-                <numerusform>%n наблюдение с {first} по {last}</numerusform>
-                <numerusform>%n наблюдения с {first} по {last}</numerusform>
-                <numerusform>%n наблюдений с {first} по {last}</numerusform>
+                <numerusform>%n проверка с {first} по {last}</numerusform>
+                <numerusform>%n проверки с {first} по {last}</numerusform>
+                <numerusform>%n проверок с {first} по {last}</numerusform>
             </translation>
         </message>
         <message>
@@ -564,7 +564,7 @@ ence</source>
         </message>
         <message>
             <source>No checks recorded.</source>
-            <translation>Наблюдений нет.</translation>
+            <translation>Проверок нет.</translation>
         </message>
         <message>
             <source>Vessel: {vessel}</source>
@@ -577,9 +577,9 @@ ence</source>
         <message numerus="yes">
             <source>%n check(s) in the compass log cannot be read and are not printed here (kept in the log untouched).</source>
             <translation>
-                <numerusform>%n наблюдение в журнале компаса не читается и здесь не напечатано (в журнале сохранено без изменений).</numerusform>
-                <numerusform>%n наблюдения в журнале компаса не читаются и здесь не напечатаны (в журнале сохранены без изменений).</numerusform>
-                <numerusform>%n наблюдений в журнале компаса не читаются и здесь не напечатаны (в журнале сохранены без изменений).</numerusform>
+                <numerusform>%n проверка в журнале компаса не читается и здесь не напечатана (в журнале сохранена без изменений).</numerusform>
+                <numerusform>%n проверки в журнале компаса не читаются и здесь не напечатаны (в журнале сохранены без изменений).</numerusform>
+                <numerusform>%n проверок в журнале компаса не читаются и здесь не напечатаны (в журнале сохранены без изменений).</numerusform>
             </translation>
         </message>
         <message>
@@ -592,7 +592,7 @@ ence</source>
         </message>
         <message>
             <source>No checks of the compass error recorded yet.</source>
-            <translation>Определений поправки компаса ещё нет.</translation>
+            <translation>Проверок поправки компаса ещё нет.</translation>
         </message>
         <message>
             <source>Compass error = true − compass; deviation = magnetic − compass (E +, W −); variation E +. True, magnetic and compass: the bearing observed (body, leading line, object) or the heading (gyro, GNSS). Card dev.: the card in force at the compass course; difference = deviation − card. {auto}: recorded from the heading feed. {excluded} (struck through): kept in the book, left out of the estimate. compass_gui {version}.</source>
@@ -619,7 +619,7 @@ ence</source>
         </message>
         <message>
             <source>From</source>
-            <translation>Способ</translation>
+            <translation>Источник</translation>
         </message>
         <message>
             <source>Deviation
@@ -715,7 +715,7 @@ tor</source>
         </message>
         <message>
             <source>O&amp;bserver:</source>
-            <translation>&amp;Наблюдатель:</translation>
+            <translation>Наб&amp;людатель:</translation>
         </message>
         <message>
             <source>The book cannot be read: {reason}</source>
@@ -723,7 +723,7 @@ tor</source>
         </message>
         <message>
             <source>typed</source>
-            <translation>ввод</translation>
+            <translation>вручную</translation>
         </message>
         <message>
             <source>transit</source>
@@ -735,15 +735,15 @@ tor</source>
         </message>
         <message>
             <source>gyro</source>
-            <translation>гиро</translation>
+            <translation>ГК</translation>
         </message>
         <message>
             <source>GNSS</source>
-            <translation>ГНСС</translation>
+            <translation>GNSS</translation>
         </message>
         <message>
             <source>celestial</source>
-            <translation>астро</translation>
+            <translation>светило</translation>
         </message>
         <message>
             <source>auto</source>
@@ -818,7 +818,7 @@ tor</source>
         <name>CardReport</name>
         <message>
             <source>Full compensation</source>
-            <translation>Уничтожение девиации</translation>
+            <translation>Полное уничтожение девиации</translation>
         </message>
         <message>
             <source>Single-heading update</source>
@@ -830,7 +830,7 @@ tor</source>
         </message>
         <message>
             <source>Card issued</source>
-            <translation>Таблица выдана</translation>
+            <translation>Таблица выпущена</translation>
         </message>
         <message>
             <source>leading line</source>
@@ -838,7 +838,7 @@ tor</source>
         </message>
         <message>
             <source>distant object</source>
-            <translation>ориентир</translation>
+            <translation>удалённый ориентир</translation>
         </message>
         <message>
             <source>gyrocompass</source>
@@ -850,7 +850,7 @@ tor</source>
         </message>
         <message>
             <source>direct</source>
-            <translation>непосредственно</translation>
+            <translation>введена вручную</translation>
         </message>
         <message>
             <source>celestial bearing</source>
@@ -858,7 +858,7 @@ tor</source>
         </message>
         <message>
             <source>NOT ADJUSTED</source>
-            <translation>НЕ ОТКОМПЕНСИРОВАН</translation>
+            <translation>ДЕВИАЦИЯ НЕ УНИЧТОЖЕНА</translation>
         </message>
         <message>
             <source>PROVISIONAL</source>
@@ -882,7 +882,7 @@ tor</source>
         </message>
         <message>
             <source>The check observation contradicts this card: swing the ship.</source>
-            <translation>Контрольное наблюдение противоречит таблице: определите девиацию на курсах.</translation>
+            <translation>Контрольное наблюдение противоречит таблице: определите девиацию на восьми курсах.</translation>
         </message>
         <message>
             <source>Largest residual deviation {largest}° exceeds the limit {limit:g}°.</source>
@@ -910,7 +910,7 @@ tor</source>
         </message>
         <message>
             <source>Z {blank} µT or dip {blank}°</source>
-            <translation>Z {blank} мкТл или накл. {blank}°</translation>
+            <translation>Z {blank} µT или накл. {blank}°</translation>
         </message>
         <message>
             <source>Position of the swing</source>
@@ -930,11 +930,11 @@ tor</source>
         </message>
         <message>
             <source>Circuits</source>
-            <translation>Электроцепи</translation>
+            <translation>Цепи</translation>
         </message>
         <message>
             <source>Changeable errors</source>
-            <translation>Переменные влияния</translation>
+            <translation>Переменные погрешности</translation>
         </message>
         <message>
             <source>Notes</source>
@@ -1105,7 +1105,7 @@ tor</source>
         <name>CardView</name>
         <message>
             <source>full compensation</source>
-            <translation>полная компенсация</translation>
+            <translation>полное уничтожение девиации</translation>
         </message>
         <message>
             <source>single-heading update</source>
@@ -1117,7 +1117,7 @@ tor</source>
         </message>
         <message>
             <source>No card yet for this compass. Start a full compensation, or import a card.</source>
-            <translation>Для этого компаса ещё нет таблицы девиации. Начните полную компенсацию или импортируйте таблицу.</translation>
+            <translation>Для этого компаса ещё нет таблицы девиации. Начните полное уничтожение девиации или импортируйте таблицу.</translation>
         </message>
         <message>
             <source>Exact (°)</source>
@@ -1149,7 +1149,7 @@ tor</source>
         </message>
         <message>
             <source>Correctors</source>
-            <translation>Компенсаторы</translation>
+            <translation>Уничтожители</translation>
         </message>
         <message>
             <source>Fore-and-aft magnets (B):</source>
@@ -1233,7 +1233,7 @@ tor</source>
         </message>
         <message>
             <source>Full compensation</source>
-            <translation>Полная компенсация</translation>
+            <translation>Полное уничтожение девиации</translation>
         </message>
         <message>
             <source>λ determined with the deflector</source>
@@ -1301,7 +1301,7 @@ tor</source>
         </message>
         <message>
             <source>The compass needs adjusting: the update found the card off by up to {off} (tolerance {tol}); the validity is not extended.</source>
-            <translation>Компас требует компенсации: уточнение показало расхождение с таблицей до {off} (допуск {tol}); срок действия не продлён.</translation>
+            <translation>Требуется уничтожение девиации: уточнение показало расхождение с таблицей до {off} (допуск {tol}); срок действия не продлён.</translation>
         </message>
         <message>
             <source>No λ on this card: a single-heading update needs it. Determine it with the deflector (Compass → λ from the deflector).</source>
@@ -1313,7 +1313,7 @@ tor</source>
         </message>
         <message>
             <source>Within tolerance: the card was off by at most {off} (tolerance {tol}); no adjustment. The card's validity is extended.</source>
-            <translation>В пределах допуска: расхождение с таблицей не более {off} (допуск {tol}); компенсация не нужна. Срок действия таблицы продлён.</translation>
+            <translation>В пределах допуска: расхождение с таблицей не более {off} (допуск {tol}); уничтожение девиации не требуется. Срок действия таблицы продлён.</translation>
         </message>
         <message>
             <source>B and C were restored with the corrector magnets and a check observation confirms the card; its validity is extended.</source>
@@ -1325,7 +1325,7 @@ tor</source>
         </message>
         <message>
             <source>⚠ The compass needs adjusting: the card in force was off by up to {off} (tolerance {tol}). The correctors were not moved; this table has B and C as found. The validity is NOT extended.</source>
-            <translation>⚠ Компас требует компенсации: расхождение с действующей таблицей до {off} (допуск {tol}). Компенсаторы не перемещались; в этой таблице B и C такие, как найдены. Срок действия НЕ продлён.</translation>
+            <translation>⚠ Требуется уничтожение девиации: расхождение с действующей таблицей до {off} (допуск {tol}). Уничтожители не перемещались; в этой таблице B и C такие, как найдены. Срок действия НЕ продлён.</translation>
         </message>
         <message>
             <source>⚠ The check observation does not confirm the card: swing the ship. The validity is NOT extended.</source>
@@ -1434,7 +1434,7 @@ tor</source>
         <name>ConditionsBox</name>
         <message>
             <source>Conditions printed on the card</source>
-            <translation>Условия, указываемые в таблице</translation>
+            <translation>Условия, печатаемые в таблице</translation>
         </message>
         <message>
             <source>&amp;Position:</source>
@@ -1524,11 +1524,11 @@ tor</source>
         </message>
         <message>
             <source>Variation (declination) from the chart: 3.5E, -2, 2°30'W</source>
-            <translation>Склонение с карты: 3,5E, -2, 2°30'W</translation>
+            <translation>Склонение с карты: 3,5E; -2; 2°30'W</translation>
         </message>
         <message>
             <source>Type a heading here (045, 45.5 or 045°30'); the other two follow</source>
-            <translation>Введите здесь курс (045, 45,5 или 045°30'); два других пересчитаются</translation>
+            <translation>Введите здесь курс (045; 45,5 или 045°30'); два других пересчитаются</translation>
         </message>
         <message>
             <source>Compass heading</source>
@@ -1590,6 +1590,14 @@ tor</source>
             <source>Variation</source>
             <translation>Склонение</translation>
         </message>
+        <message>
+            <source>3.5E, 2°30'W</source>
+            <translation>3,5E; 2°30'W</translation>
+        </message>
+        <message>
+            <source>53 25.8 N 14 33 E</source>
+            <translation>53 25,8 N 14 33 E</translation>
+        </message>
     </context>
     <context>
         <name>Correctors</name>
@@ -1619,6 +1627,85 @@ tor</source>
         </message>
     </context>
     <context>
+        <name>Demo</name>
+        <message>
+            <source>Demonstration vessel</source>
+            <translation>Демонстрационное судно</translation>
+        </message>
+        <message>
+            <source>Demo roads, swinging ground</source>
+            <translation>Демонстрационный рейд, девиационный полигон</translation>
+        </message>
+        <message>
+            <source>A. Adjuster (demo)</source>
+            <translation>А. Девиатор (демо)</translation>
+        </message>
+        <message>
+            <source>ashore, 50 m from any iron</source>
+            <translation>на берегу, в 50 м от железа</translation>
+        </message>
+        <message>
+            <source>10 cm</source>
+            <translation>10 см</translation>
+        </message>
+        <message>
+            <source>tray 3 (28 cm below the card)</source>
+            <translation>гнездо 3 (28 см ниже картушки)</translation>
+        </message>
+        <message>
+            <source>tray 2 (33 cm below the card)</source>
+            <translation>гнездо 2 (33 см ниже картушки)</translation>
+        </message>
+        <message>
+            <source>2 × 12 cm, 31 cm from the card centre</source>
+            <translation>2 × 12 см, 31 см от центра картушки</translation>
+        </message>
+        <message>
+            <source>15 cm, forward of the binnacle</source>
+            <translation>15 см, впереди нактоуза</translation>
+        </message>
+        <message>
+            <source>1, red end up, 26 cm below the card</source>
+            <translation>1, красным концом вверх, 26 см ниже картушки</translation>
+        </message>
+        <message>
+            <source>Demo roads</source>
+            <translation>Демонстрационный рейд</translation>
+        </message>
+        <message>
+            <source>Demonstration data made by the ship simulator.</source>
+            <translation>Демонстрационные данные, созданные имитатором судна.</translation>
+        </message>
+        <message>
+            <source>{position} (demonstration)</source>
+            <translation>{position} (демонстрационные данные)</translation>
+        </message>
+        <message>
+            <source>no degaussing; circuits near the binnacle on, as at sea</source>
+            <translation>размагничивающего устройства нет; цепи у нактоуза включены, как в море</translation>
+        </message>
+        <message>
+            <source>Upright, holds empty, derricks stowed: cargo and heel may change the deviation.</source>
+            <translation>Судно на ровном киле, трюмы пусты, стрелы по-походному: груз и крен могут изменить девиацию.</translation>
+        </message>
+        <message>
+            <source>Leading line, port approach (demo)</source>
+            <translation>Створ на подходе к порту (демо)</translation>
+        </message>
+        <message>
+            <source>Second officer (demo)</source>
+            <translation>Второй помощник (демо)</translation>
+        </message>
+        <message>
+            <source>Leading line, port approach</source>
+            <translation>Створ на подходе к порту</translation>
+        </message>
+        <message>
+            <source>{record} Demonstration data.</source>
+            <translation>{record} Демонстрационные данные.</translation>
+        </message>
+    </context>
+    <context>
         <name>DeviationTableWidget</name>
         <message>
             <source>Deviation
@@ -1631,7 +1718,7 @@ tor</source>
         <name>Entries</name>
         <message>
             <source>deviation typed directly</source>
-            <translation>девиация введена напрямую</translation>
+            <translation>девиация введена вручную</translation>
         </message>
         <message>
             <source>leading line (transit)</source>
@@ -1742,7 +1829,7 @@ tor</source>
         </message>
         <message>
             <source>deviation typed directly</source>
-            <translation>девиация введена напрямую</translation>
+            <translation>девиация введена вручную</translation>
         </message>
         <message>
             <source>leading line (transit)</source>
@@ -1850,7 +1937,7 @@ tor</source>
         </message>
         <message>
             <source>where the ship is, as on the chart: 53°25.8'N 014°33.0'E or 53 25.8 N 14 33 E (optional; a celestial bearing needs it). F5: the feed's position</source>
-            <translation>место судна, как на карте: 53°25.8'N 014°33.0'E или 53 25.8 N 14 33 E (необязательно; нужно для пеленга светила). F5: место от датчика</translation>
+            <translation>место судна, как на карте: 53°25,8'N 014°33,0'E или 53 25,8 N 14 33 E (необязательно; нужно для пеленга светила). F5: место от датчика</translation>
         </message>
         <message>
             <source>the body whose compass bearing was taken; type to find a star</source>
@@ -2091,7 +2178,7 @@ tor</source>
         </message>
         <message>
             <source>residual</source>
-            <translation>остаток</translation>
+            <translation>невязка</translation>
         </message>
         <message>
             <source>suspect</source>
@@ -2103,7 +2190,7 @@ tor</source>
         </message>
         <message>
             <source>Residuals of the swing</source>
-            <translation>Остатки определения девиации</translation>
+            <translation>Невязки определения девиации</translation>
         </message>
         <message numerus="yes">
             <source>σ = {sigma:.2f}° (%n degrees of freedom)</source>
@@ -2141,7 +2228,7 @@ tor</source>
         </message>
         <message>
             <source>H here {h} nT ({model})</source>
-            <translation>H здесь {h} нТл ({model})</translation>
+            <translation>H здесь {h} nT ({model})</translation>
         </message>
         <message>
             <source>{field}: give the name (it goes on the card)</source>
@@ -2169,7 +2256,7 @@ tor</source>
         </message>
         <message>
             <source>Airy's sequence: observe on magnetic {heading:03.0f}° ({name}) next, or skip the rest</source>
-            <translation>Последовательность Эйри: далее наблюдение на МК {heading:03.0f}° ({name}) или пропустите остальное</translation>
+            <translation>Способ Эри: далее наблюдение на МК {heading:03.0f}° ({name}) или пропустите остальные шаги</translation>
         </message>
         <message numerus="yes">
             <source>The residual swing needs deviations on %n more heading(s) (at least eight, any headings)</source>
@@ -2190,9 +2277,9 @@ tor</source>
         <message numerus="yes">
             <source>; Airy's sequence in %n steps</source>
             <translation>
-                <numerusform>; последовательность Эйри за %n шаг</numerusform>
-                <numerusform>; последовательность Эйри за %n шага</numerusform>
-                <numerusform>; последовательность Эйри за %n шагов</numerusform>
+                <numerusform>; способ Эри: %n шаг</numerusform>
+                <numerusform>; способ Эри: %n шага</numerusform>
+                <numerusform>; способ Эри: %n шагов</numerusform>
             </translation>
         </message>
         <message numerus="yes">
@@ -2213,7 +2300,7 @@ tor</source>
         </message>
         <message>
             <source>; no λ (the deflector was not read): single-heading updates need it, determine it with the deflector</source>
-            <translation>; λ нет (дефлектор не снимался): он нужен для уточнения по одному курсу, определите его дефлектором</translation>
+            <translation>; λ нет (отсчёты дефлектора не снимались): он нужен для уточнения по одному курсу, определите его дефлектором</translation>
         </message>
         <message>
             <source>this compass has no card yet: λ is stored on the card, so start with a full compensation</source>
@@ -2230,9 +2317,9 @@ tor</source>
         <message numerus="yes">
             <source>Readings aboard on %n more heading(s) are needed (eight in all, spread round the compass)</source>
             <translation>
-                <numerusform>Нужны отсчёты на борту ещё на %n курсе (всего восемь, по всему горизонту)</numerusform>
-                <numerusform>Нужны отсчёты на борту ещё на %n курсах (всего восемь, по всему горизонту)</numerusform>
-                <numerusform>Нужны отсчёты на борту ещё на %n курсах (всего восемь, по всему горизонту)</numerusform>
+                <numerusform>Нужны отсчёты на судне ещё на %n курсе (всего восемь, по всему горизонту)</numerusform>
+                <numerusform>Нужны отсчёты на судне ещё на %n курсах (всего восемь, по всему горизонту)</numerusform>
+                <numerusform>Нужны отсчёты на судне ещё на %n курсах (всего восемь, по всему горизонту)</numerusform>
             </translation>
         </message>
         <message numerus="yes">
@@ -2253,7 +2340,7 @@ tor</source>
         </message>
         <message>
             <source> λ is not known to 0.8 %: not good enough for single-heading updates.</source>
-            <translation> λ определён с погрешностью более 0,8 %: недостаточно для уточнения по одному курсу.</translation>
+            <translation> λ определён с ошибкой более 0,8 %: недостаточно для уточнения по одному курсу.</translation>
         </message>
         <message>
             <source>this compass has no card yet: a single-heading update restores a card's B and C, so start with a full compensation</source>
@@ -2414,7 +2501,7 @@ tor</source>
         </message>
         <message>
             <source>Full compensation — {compass}</source>
-            <translation>Полная компенсация — {compass}</translation>
+            <translation>Полное уничтожение девиации — {compass}</translation>
         </message>
         <message>
             <source>The deflector ashore (optional)</source>
@@ -2441,11 +2528,11 @@ tor</source>
         </message>
         <message>
             <source>H is {h:.0f} nT, under {limit:.0f} nT: the blackout zone around the magnetic pole; the compass is unreliable here; the model's declination is not to be trusted</source>
-            <translation>H = {h:.0f} нТл, меньше {limit:.0f} нТл: зона недостоверности (blackout) вокруг магнитного полюса; компас здесь ненадёжен, склонению по модели доверять нельзя</translation>
+            <translation>H = {h:.0f} nT, меньше {limit:.0f} nT: зона недостоверности (blackout) вокруг магнитного полюса; компас здесь ненадёжен, склонению по модели доверять нельзя</translation>
         </message>
         <message>
             <source>H is {h:.0f} nT, under {limit:.0f} nT: the caution zone around the magnetic pole; the compass is sluggish and the model's declination uncertain (± {sigma:.1f}°); check it against observations</source>
-            <translation>H = {h:.0f} нТл, меньше {limit:.0f} нТл: зона осторожности (caution) вокруг магнитного полюса; компас вял, склонение по модели неточно (± {sigma:.1f}°); проверяйте его наблюдениями</translation>
+            <translation>H = {h:.0f} nT, меньше {limit:.0f} nT: зона осторожности (caution) вокруг магнитного полюса; компас вял, склонение по модели неточно (± {sigma:.1f}°); проверяйте его наблюдениями</translation>
         </message>
         <message>
             <source>{year:.2f} is {span} before {model} begins (it is valid {start:.1f}–{end:.1f}): its change with time is run backwards and the values may be off by degrees; take the variation from a chart or a model of that date</source>
@@ -2573,7 +2660,7 @@ tor</source>
         </message>
         <message>
             <source>full compensation</source>
-            <translation>полная компенсация</translation>
+            <translation>полное уничтожение девиации</translation>
         </message>
         <message>
             <source>single-heading update</source>
@@ -2728,19 +2815,19 @@ tor</source>
         </message>
         <message>
             <source>the card is damaged in the compass log: on compass heading {heading:03.0f}° its coefficients give {now:+.2f}° where the card was issued with {sealed:+.2f}°. It is not shown or printed; restore a backup (File → Restore from backup) or import the card again</source>
-            <translation>таблица девиации повреждена в журнале компаса: на КК {heading:03.0f}° её коэффициенты дают {now:+.2f}°, а выдана она была с {sealed:+.2f}°. Она не показывается и не печатается; восстановите резервную копию (Файл → Восстановить из резервной копии) или импортируйте таблицу заново</translation>
+            <translation>таблица девиации повреждена в журнале компаса: на КК {heading:03.0f}° её коэффициенты дают {now:+.2f}°, а выпущена она была с {sealed:+.2f}°. Она не показывается и не печатается; восстановите резервную копию (Файл → Восстановить из резервной копии) или импортируйте таблицу заново</translation>
         </message>
         <message>
             <source>{what} is damaged in the compass log: on compass heading {heading:03.0f}° its coefficients give {now:+.2f}° where the card was issued with {sealed:+.2f}°. It is not shown or printed; restore a backup (File → Restore from backup) or import the card again</source>
-            <translation>{what}: повреждена в журнале компаса: на КК {heading:03.0f}° её коэффициенты дают {now:+.2f}°, а выдана она была с {sealed:+.2f}°. Она не показывается и не печатается; восстановите резервную копию (Файл → Восстановить из резервной копии) или импортируйте таблицу заново</translation>
+            <translation>{what}: повреждена в журнале компаса: на КК {heading:03.0f}° её коэффициенты дают {now:+.2f}°, а выпущена она была с {sealed:+.2f}°. Она не показывается и не печатается; восстановите резервную копию (Файл → Восстановить из резервной копии) или импортируйте таблицу заново</translation>
         </message>
         <message>
             <source>the card is damaged in the compass log: on magnetic heading {heading:03.0f}° its coefficients give {now:+.2f}° where the card was issued with {sealed:+.2f}°. It is not shown or printed; restore a backup (File → Restore from backup) or import the card again</source>
-            <translation>таблица девиации повреждена в журнале компаса: на МК {heading:03.0f}° её коэффициенты дают {now:+.2f}°, а выдана она была с {sealed:+.2f}°. Она не показывается и не печатается; восстановите резервную копию (Файл → Восстановить из резервной копии) или импортируйте таблицу заново</translation>
+            <translation>таблица девиации повреждена в журнале компаса: на МК {heading:03.0f}° её коэффициенты дают {now:+.2f}°, а выпущена она была с {sealed:+.2f}°. Она не показывается и не печатается; восстановите резервную копию (Файл → Восстановить из резервной копии) или импортируйте таблицу заново</translation>
         </message>
         <message>
             <source>{what} is damaged in the compass log: on magnetic heading {heading:03.0f}° its coefficients give {now:+.2f}° where the card was issued with {sealed:+.2f}°. It is not shown or printed; restore a backup (File → Restore from backup) or import the card again</source>
-            <translation>{what}: повреждена в журнале компаса: на МК {heading:03.0f}° её коэффициенты дают {now:+.2f}°, а выдана она была с {sealed:+.2f}°. Она не показывается и не печатается; восстановите резервную копию (Файл → Восстановить из резервной копии) или импортируйте таблицу заново</translation>
+            <translation>{what}: повреждена в журнале компаса: на МК {heading:03.0f}° её коэффициенты дают {now:+.2f}°, а выпущена она была с {sealed:+.2f}°. Она не показывается и не печатается; восстановите резервную копию (Файл → Восстановить из резервной копии) или импортируйте таблицу заново</translation>
         </message>
         <message>
             <source>the card is damaged in the compass log: {damage}. It is not shown or printed; restore a backup (File → Restore from backup) or import the card again</source>
@@ -2868,7 +2955,7 @@ tor</source>
         </message>
         <message>
             <source>λ = {value:g} is not a shielding coefficient (they lie near 0.7–1.0)</source>
-            <translation>λ = {value:g} — не коэффициент экранирования (он около 0.7–1.0)</translation>
+            <translation>λ = {value:g} — не коэффициент экранирования (он около 0,7–1,0)</translation>
         </message>
         <message>
             <source>{value:g} is not a deflector reading (at most {limit:g}); write it like {example}</source>
@@ -2896,15 +2983,15 @@ tor</source>
         </message>
         <message>
             <source>an error must be ≥ 0, got {value:g}</source>
-            <translation>погрешность должна быть ≥ 0; получено {value:g}</translation>
+            <translation>ошибка должна быть ≥ 0; получено {value:g}</translation>
         </message>
         <message>
             <source>{value:g}° is not the error of a deviation reading (at most {limit:g}°); write it like 0.5</source>
-            <translation>{value:g}° — не погрешность отсчёта девиации (не более {limit:g}°); введите, например, 0.5</translation>
+            <translation>{value:g}° — не ошибка отсчёта девиации (не более {limit:g}°); введите, например, 0,5</translation>
         </message>
         <message>
             <source>{value:g} is not a relative error (write 1 % as 0.01)</source>
-            <translation>{value:g} — не относительная погрешность (1 % пишется как 0.01)</translation>
+            <translation>{value:g} — не относительная ошибка (1 % пишется как 0,01)</translation>
         </message>
         <message>
             <source>a number of {digits} digits is far too large; check the value</source>
@@ -3252,7 +3339,7 @@ tor</source>
         </message>
         <message>
             <source>is not a record of corrector positions: {reason}</source>
-            <translation>не запись положения компенсаторов: {reason}</translation>
+            <translation>не запись положения уничтожителей: {reason}</translation>
         </message>
         <message>
             <source>is not a deviation card: {reason}</source>
@@ -3316,11 +3403,11 @@ tor</source>
         </message>
         <message>
             <source>{value:g} is outside {low:g}–{high:g} for the horizontal intensity H in µT; write it like {example}</source>
-            <translation>{value:g} вне {low:g}–{high:g} для горизонтальной составляющей H в мкТл; введите, например: {example}</translation>
+            <translation>{value:g} вне {low:g}–{high:g} для горизонтальной составляющей H в µT; введите, например: {example}</translation>
         </message>
         <message>
             <source>{value:g} is outside {low:g}–{high:g} for the vertical intensity Z in µT; write it like {example}</source>
-            <translation>{value:g} вне {low:g}–{high:g} для вертикальной составляющей Z в мкТл; введите, например: {example}</translation>
+            <translation>{value:g} вне {low:g}–{high:g} для вертикальной составляющей Z в µT; введите, например: {example}</translation>
         </message>
         <message>
             <source>{value:g} is outside {low:g}–{high:g} for the dip in degrees; write it like {example}</source>
@@ -3924,7 +4011,7 @@ tor</source>
         </message>
         <message>
             <source>{value:g} is not a plausible error</source>
-            <translation>{value:g} — неправдоподобная погрешность</translation>
+            <translation>{value:g} — неправдоподобная ошибка</translation>
         </message>
         <message>
             <source>no observation has been entered yet</source>
@@ -4095,7 +4182,7 @@ tor</source>
         </message>
         <message>
             <source>compass position</source>
-            <translation>место компаса</translation>
+            <translation>назначение компаса</translation>
         </message>
         <message>
             <source>card kind</source>
@@ -4127,11 +4214,11 @@ tor</source>
         </message>
         <message>
             <source>gnss</source>
-            <translation>ГНСС</translation>
+            <translation>GNSS</translation>
         </message>
         <message>
             <source>direct</source>
-            <translation>девиация (введённая)</translation>
+            <translation>девиация, введённая вручную</translation>
         </message>
         <message>
             <source>celestial</source>
@@ -4207,7 +4294,7 @@ tor</source>
         </message>
         <message>
             <source>Gyro heading</source>
-            <translation>Курс по гирокомпасу</translation>
+            <translation>Гирокомпасный курс</translation>
         </message>
         <message>
             <source>Gyro error</source>
@@ -4231,7 +4318,7 @@ tor</source>
         </message>
         <message>
             <source>Position</source>
-            <translation>Координаты</translation>
+            <translation>Место</translation>
         </message>
         <message>
             <source>deflector readings</source>
@@ -4239,11 +4326,11 @@ tor</source>
         </message>
         <message>
             <source>H (µT)</source>
-            <translation>H (мкТл)</translation>
+            <translation>H (µT)</translation>
         </message>
         <message>
             <source>Z (µT)</source>
-            <translation>Z (мкТл)</translation>
+            <translation>Z (µT)</translation>
         </message>
         <message>
             <source>Dip (°)</source>
@@ -4251,11 +4338,11 @@ tor</source>
         </message>
         <message>
             <source>Circuits</source>
-            <translation>Электрические цепи</translation>
+            <translation>Цепи</translation>
         </message>
         <message>
             <source>Remarks</source>
-            <translation>Примечания</translation>
+            <translation>Замечания</translation>
         </message>
         <message>
             <source>Observer</source>
@@ -4271,19 +4358,19 @@ tor</source>
         </message>
         <message>
             <source>error of the deviation</source>
-            <translation>погрешность девиации</translation>
+            <translation>ошибка девиации</translation>
         </message>
         <message>
             <source>error of the force</source>
-            <translation>погрешность отсчёта на борту</translation>
+            <translation>ошибка дефлектора на судне</translation>
         </message>
         <message>
             <source>error of the shore</source>
-            <translation>погрешность отсчёта на берегу</translation>
+            <translation>ошибка дефлектора на берегу</translation>
         </message>
         <message>
             <source>error of the lambda</source>
-            <translation>погрешность λ</translation>
+            <translation>ошибка λ</translation>
         </message>
         <message>
             <source>compass error book</source>
@@ -4385,7 +4472,7 @@ tor</source>
         </message>
         <message>
             <source>position left out ({error})</source>
-            <translation>координаты опущены ({error})</translation>
+            <translation>место опущено ({error})</translation>
         </message>
         <message>
             <source>time left out ({error})</source>
@@ -4523,7 +4610,7 @@ tor</source>
         </message>
         <message>
             <source>Restore from &amp;backup…</source>
-            <translation>Восстановить из &amp;копии…</translation>
+            <translation>Восстановить из резервной &amp;копии…</translation>
         </message>
         <message>
             <source>Put a backup of the compass log back in its place</source>
@@ -4599,7 +4686,7 @@ tor</source>
         </message>
         <message>
             <source>&amp;Heading feed…</source>
-            <translation>&amp;Датчик курса…</translation>
+            <translation>&amp;Приём курса…</translation>
         </message>
         <message>
             <source>&amp;Help</source>
@@ -4627,7 +4714,7 @@ tor</source>
         </message>
         <message>
             <source>No card yet for this compass. Start a full compensation, or import a card.</source>
-            <translation>Для этого компаса ещё нет таблицы девиации. Начните полную компенсацию или импортируйте таблицу.</translation>
+            <translation>Для этого компаса ещё нет таблицы девиации. Начните полное уничтожение девиации или импортируйте таблицу.</translation>
         </message>
         <message>
             <source>Compass error book</source>
@@ -4727,7 +4814,7 @@ Nothing was changed in the compass log.</source>
         </message>
         <message>
             <source>Restore from backup</source>
-            <translation>Восстановление из копии</translation>
+            <translation>Восстановление из резервной копии</translation>
         </message>
         <message>
             <source>There is no backup of the compass log yet.</source>
@@ -4837,7 +4924,7 @@ Nothing was changed in the compass log.</source>
         <name>Navigator</name>
         <message>
             <source>full compensation</source>
-            <translation>полная компенсация</translation>
+            <translation>полное уничтожение девиации</translation>
         </message>
         <message>
             <source>update on one heading</source>
@@ -5037,7 +5124,7 @@ Nothing was changed in the compass log.</source>
         </message>
         <message>
             <source>Within tolerance: the card was off by at most {off:.1f}° (tolerance {tolerance:g}°); no adjustment.</source>
-            <translation>В допуске: таблица расходилась не более чем на {off:.1f}° (допуск {tolerance:g}°); компенсация не требуется.</translation>
+            <translation>В допуске: таблица расходилась не более чем на {off:.1f}° (допуск {tolerance:g}°); уничтожение девиации не требуется.</translation>
         </message>
         <message>
             <source>B and C restored with the correctors (ΔB {dB:+.1f}°, ΔC {dC:+.1f}°); the check observation confirms the card.</source>
@@ -5053,7 +5140,7 @@ Nothing was changed in the compass log.</source>
         </message>
         <message>
             <source>The check observation does NOT confirm the card: swing the ship. Validity not extended.</source>
-            <translation>Контрольное наблюдение НЕ подтверждает таблицу: определите девиацию на курсах. Срок действия не продлён.</translation>
+            <translation>Контрольное наблюдение НЕ подтверждает таблицу: определите девиацию на восьми курсах. Срок действия не продлён.</translation>
         </message>
     </context>
     <context>
@@ -5141,7 +5228,7 @@ Nothing was changed in the compass log.</source>
         <name>SurveyReport</name>
         <message>
             <source>full compensation</source>
-            <translation>уничтожение девиации</translation>
+            <translation>полное уничтожение девиации</translation>
         </message>
         <message>
             <source>λ from the deflector</source>
@@ -5153,7 +5240,7 @@ Nothing was changed in the compass log.</source>
         </message>
         <message>
             <source>Airy</source>
-            <translation>Эйри</translation>
+            <translation>Эри</translation>
         </message>
         <message>
             <source>swing</source>
@@ -5165,7 +5252,7 @@ Nothing was changed in the compass log.</source>
         </message>
         <message>
             <source>aboard</source>
-            <translation>на борту</translation>
+            <translation>на судне</translation>
         </message>
         <message>
             <source>update</source>
@@ -5193,7 +5280,7 @@ Nothing was changed in the compass log.</source>
         </message>
         <message>
             <source>direct</source>
-            <translation>непоср.</translation>
+            <translation>вручную</translation>
         </message>
         <message>
             <source>celestial</source>
@@ -5253,7 +5340,7 @@ Nothing was changed in the compass log.</source>
         </message>
         <message>
             <source>WITHDRAWN</source>
-            <translation>ОТОЗВАНО</translation>
+            <translation>ИСКЛЮЧЕНО</translation>
         </message>
         <message>
             <source>{vessel} — {compass} — survey of {date}</source>
@@ -5289,7 +5376,7 @@ Nothing was changed in the compass log.</source>
         </message>
         <message>
             <source>Every observation in the order it was entered, with the source of the deviation and its reduction; withdrawn ones are kept and marked.</source>
-            <translation>Все наблюдения в порядке ввода, с источником девиации и её вычислением; отозванные сохранены и помечены.</translation>
+            <translation>Все наблюдения в порядке ввода, с источником девиации и её вычислением; исключённые сохранены и помечены.</translation>
         </message>
         <message>
             <source>Entered: the time it was written into the log; UTC: the time it was observed.</source>
@@ -5305,7 +5392,7 @@ Nothing was changed in the compass log.</source>
         </message>
         <message>
             <source>The card issued</source>
-            <translation>Выданная таблица девиации</translation>
+            <translation>Выпущенная таблица девиации</translation>
         </message>
         <message>
             <source>Card {number} of {date}: on the next page.</source>
@@ -5337,7 +5424,7 @@ Nothing was changed in the compass log.</source>
         </message>
         <message>
             <source>Airy's sequence</source>
-            <translation>Последовательность Эйри</translation>
+            <translation>Способ Эри</translation>
         </message>
         <message>
             <source>Skipped: the correctors were left as they were.</source>
@@ -5433,7 +5520,7 @@ Nothing was changed in the compass log.</source>
         </message>
         <message>
             <source>Residual</source>
-            <translation>Остаток</translation>
+            <translation>Невязка</translation>
         </message>
         <message>
             <source>Standardised</source>
@@ -5508,11 +5595,11 @@ Nothing was changed in the compass log.</source>
         </message>
         <message>
             <source>little redundancy: suspect readings are judged against the assumed ±{sigma:g}° only</source>
-            <translation>малая избыточность: подозрительные отсчёты оцениваются только по принятым ±{sigma:g}°</translation>
+            <translation>малая избыточность: сомнительные отсчёты оцениваются только по принятым ±{sigma:g}°</translation>
         </message>
         <message>
             <source>suspect reading on {heading}: observed {observed:+.1f}°, the curve through the others gives {fitted:+.1f}° ({score:.1f}σ); check it or observe again</source>
-            <translation>подозрительный отсчёт на КК {heading}: наблюдено {observed:+.1f}°, кривая по остальным даёт {fitted:+.1f}° ({score:.1f}σ); проверьте его или повторите наблюдение</translation>
+            <translation>сомнительный отсчёт на КК {heading}: наблюдено {observed:+.1f}°, кривая по остальным даёт {fitted:+.1f}° ({score:.1f}σ); проверьте его или повторите наблюдение</translation>
         </message>
         <message>
             <source>residual deviation reaches {largest:+.1f}° near compass heading {heading}, beyond the {tolerance:g}° tolerance</source>
@@ -5547,11 +5634,11 @@ Nothing was changed in the compass log.</source>
         </message>
         <message>
             <source>With a corrector scale in degrees: lower its reading by {amount}.</source>
-            <translation>При шкале корректора в градусах: уменьшите её отсчёт на {amount}.</translation>
+            <translation>Если у уничтожителя шкала в градусах: уменьшите отсчёт на {amount}.</translation>
         </message>
         <message>
             <source>With a corrector scale in degrees: raise its reading by {amount}.</source>
-            <translation>При шкале корректора в градусах: увеличьте её отсчёт на {amount}.</translation>
+            <translation>Если у уничтожителя шкала в градусах: увеличьте отсчёт на {amount}.</translation>
         </message>
         <message>
             <source>With loose magnets: strengthen the fore-and-aft magnets laid red end forward (raise them or add one), or weaken those laid red end aft (lower them or take one out).</source>
@@ -5663,23 +5750,23 @@ Nothing was changed in the compass log.</source>
         </message>
         <message>
             <source>Move the B and C correctors; the ship stays on the same heading.</source>
-            <translation>Переместите корректоры B и C; судно остаётся на том же курсе.</translation>
+            <translation>Переместите уничтожители B и C; судно остаётся на том же курсе.</translation>
         </message>
         <message>
             <source>I &amp;moved the correctors as asked</source>
-            <translation>Я &amp;переместил корректоры, как указано</translation>
+            <translation>Я &amp;переместил уничтожители, как указано</translation>
         </message>
         <message>
             <source>I &amp;cannot move them now: a table with B and C as found (compass needs adjusting, validity not extended)</source>
-            <translation>Я &amp;не могу переместить их сейчас: таблица с найденными B и C (компасу нужна компенсация, срок не продлевается)</translation>
+            <translation>Я &amp;не могу переместить их сейчас: таблица с найденными B и C (нужно уничтожение девиации, срок не продлевается)</translation>
         </message>
         <message>
             <source>watch the compass: this corrector moves it most on this heading</source>
-            <translation>следите за компасом: на этом курсе этот корректор смещает его сильнее всего</translation>
+            <translation>следите за компасом: на этом курсе этот уничтожитель смещает его сильнее всего</translation>
         </message>
         <message>
             <source>watch the deflector: on this heading this corrector moves the compass little</source>
-            <translation>следите за дефлектором: на этом курсе этот корректор мало смещает компас</translation>
+            <translation>следите за дефлектором: на этом курсе этот уничтожитель мало смещает компас</translation>
         </message>
         <message>
             <source>First move the fore-and-aft (B) magnets until the compass reads &lt;b&gt;{compass}&lt;/b&gt; and the deflector about &lt;b&gt;{reading:.1f}&lt;/b&gt; ({watch}).</source>
@@ -5695,18 +5782,18 @@ Nothing was changed in the compass log.</source>
         </message>
         <message>
             <source>Keep the ship steady on the same heading (magnetic {magnetic}): the compass now reads {compass}. When both are set it reads {final} and the deflector about {reading:.1f}; the deviation there is then the card's {deviation}.</source>
-            <translation>Держите судно на том же курсе (магнитный {magnetic}): компас сейчас показывает {compass}. Когда оба корректора установлены, он покажет {final}, а дефлектор — около {reading:.1f}; девиация на этом курсе тогда равна табличной {deviation}.</translation>
+            <translation>Держите судно на том же курсе (магнитный {magnetic}): компас сейчас показывает {compass}. Когда оба уничтожителя установлены, он покажет {final}, а дефлектор — около {reading:.1f}; девиация на этом курсе тогда равна табличной {deviation}.</translation>
         </message>
     </context>
     <context>
         <name>_Airy</name>
         <message>
             <source>Airy's sequence</source>
-            <translation>Последовательность Эри</translation>
+            <translation>Способ Эри</translation>
         </message>
         <message>
             <source>On each heading: steady on the magnetic heading, observe, then move the corrector as asked.</source>
-            <translation>На каждом курсе: ляжьте на магнитный курс, определите девиацию, затем переместите корректор, как указано.</translation>
+            <translation>На каждом курсе: лягте на магнитный курс, определите девиацию, затем переместите уничтожитель, как указано.</translation>
         </message>
         <message>
             <source>&amp;Record the deviation</source>
@@ -5718,19 +5805,19 @@ Nothing was changed in the compass log.</source>
         </message>
         <message>
             <source>Corrector &amp;set — next step</source>
-            <translation>Корректор &amp;установлен — следующий шаг</translation>
+            <translation>Уничтожитель &amp;установлен — следующий шаг</translation>
         </message>
         <message>
             <source>Corrector &amp;not moved</source>
-            <translation>Корректор &amp;не перемещён</translation>
+            <translation>Уничтожитель &amp;не перемещён</translation>
         </message>
         <message>
             <source>S&amp;kip the rest of the sequence</source>
-            <translation>Пропустить ост&amp;аток последовательности</translation>
+            <translation>Пропустить ост&amp;альные шаги</translation>
         </message>
         <message>
             <source>Position of the corrector now</source>
-            <translation>Положение корректора сейчас</translation>
+            <translation>Положение уничтожителя сейчас</translation>
         </message>
         <message>
             <source>Magnetic heading</source>
@@ -5742,7 +5829,7 @@ Nothing was changed in the compass log.</source>
         </message>
         <message>
             <source>Corrector</source>
-            <translation>Корректор</translation>
+            <translation>Уничтожитель</translation>
         </message>
         <message>
             <source>Change (°)</source>
@@ -5758,23 +5845,23 @@ Nothing was changed in the compass log.</source>
         </message>
         <message>
             <source>Airy's sequence is done. Next: the residual swing.</source>
-            <translation>Последовательность Эри выполнена. Далее: определение остаточной девиации.</translation>
+            <translation>Шаги способа Эри выполнены. Далее: определение остаточной девиации.</translation>
         </message>
         <message>
             <source>Step {n} of {total}: steady on &lt;b&gt;magnetic {heading:03.0f}° ({name})&lt;/b&gt;. The {corrector} remove all of the deviation. Expected here: about {expected}.</source>
-            <translation>Шаг {n} из {total}: ляжьте на &lt;b&gt;магнитный курс {heading:03.0f}° ({name})&lt;/b&gt;. Корректор — {corrector} — уничтожает всю девиацию. Ожидается здесь: около {expected}.</translation>
+            <translation>Шаг {n} из {total}: лягте на &lt;b&gt;магнитный курс {heading:03.0f}° ({name})&lt;/b&gt;. Уничтожитель: {corrector}; уничтожить всю девиацию. Ожидается здесь: около {expected}.</translation>
         </message>
         <message>
             <source>Step {n} of {total}: steady on &lt;b&gt;magnetic {heading:03.0f}° ({name})&lt;/b&gt;. The {corrector} remove half of the deviation. Expected here: about {expected}.</source>
-            <translation>Шаг {n} из {total}: ляжьте на &lt;b&gt;магнитный курс {heading:03.0f}° ({name})&lt;/b&gt;. Корректор — {corrector} — уничтожает половину девиации. Ожидается здесь: около {expected}.</translation>
+            <translation>Шаг {n} из {total}: лягте на &lt;b&gt;магнитный курс {heading:03.0f}° ({name})&lt;/b&gt;. Уничтожитель: {corrector}; уничтожить половину девиации. Ожидается здесь: около {expected}.</translation>
         </message>
         <message>
             <source>Observed {observed} (compass {compass}). Remove all, {remove}, with the {corrector}: {advice}. Set it until the compass reads &lt;b&gt;{target}&lt;/b&gt;; then record the corrector's position.</source>
-            <translation>Наблюдено {observed} (компас {compass}). Уничтожьте всю девиацию, {remove}; корректор — {corrector}: {advice}. Устанавливайте, пока компас не покажет &lt;b&gt;{target}&lt;/b&gt;; затем запишите положение корректора.</translation>
+            <translation>Наблюдено {observed} (компас {compass}). Уничтожьте всю девиацию, {remove}, уничтожителем ({corrector}): {advice}. Устанавливайте, пока компас не покажет &lt;b&gt;{target}&lt;/b&gt;; затем запишите положение уничтожителя.</translation>
         </message>
         <message>
             <source>Observed {observed} (compass {compass}). Remove half, {remove}, with the {corrector}: {advice}. Set it until the compass reads &lt;b&gt;{target}&lt;/b&gt;; then record the corrector's position.</source>
-            <translation>Наблюдено {observed} (компас {compass}). Уничтожьте половину девиации, {remove}; корректор — {corrector}: {advice}. Устанавливайте, пока компас не покажет &lt;b&gt;{target}&lt;/b&gt;; затем запишите положение корректора.</translation>
+            <translation>Наблюдено {observed} (компас {compass}). Уничтожьте половину девиации, {remove}, уничтожителем ({corrector}): {advice}. Устанавливайте, пока компас не покажет &lt;b&gt;{target}&lt;/b&gt;; затем запишите положение уничтожителя.</translation>
         </message>
         <message>
             <source>not moved</source>
@@ -5839,7 +5926,7 @@ Nothing was changed in the compass log.</source>
         <name>_Correctors</name>
         <message>
             <source>Final corrector positions</source>
-            <translation>Окончательное положение корректоров</translation>
+            <translation>Окончательное положение уничтожителей</translation>
         </message>
         <message>
             <source>As they are now: they go on the card.</source>
@@ -5906,7 +5993,7 @@ Nothing was changed in the compass log.</source>
         </message>
         <message>
             <source>&lt;b&gt;The check does not confirm the card: swing the ship.&lt;/b&gt;</source>
-            <translation>&lt;b&gt;Контроль не подтверждает таблицу: определите девиацию на восьми курсах.&lt;/b&gt;</translation>
+            <translation>&lt;b&gt;Контрольное наблюдение не подтверждает таблицу: определите девиацию на восьми курсах.&lt;/b&gt;</translation>
         </message>
     </context>
     <context>
@@ -5965,7 +6052,7 @@ Nothing was changed in the compass log.</source>
         </message>
         <message>
             <source>⚠ No λ: the deflector was not read, so the card will have no λ. Single-heading updates need it: determine it now (Back to the shore page and read the deflector with each heading), or later with Compass → λ from the deflector.</source>
-            <translation>⚠ Нет λ: отсчёты дефлектора не сняты, поэтому в таблице не будет λ. Она нужна для уточнения по одному курсу: определите её сейчас («Назад» на страницу берега и снимайте отсчёт дефлектора на каждом курсе) или позже: Компас → λ по дефлектору.</translation>
+            <translation>⚠ Нет λ: отсчёты дефлектора не сняты, поэтому в таблице не будет λ. Он нужен для уточнения по одному курсу: определите его сейчас («Назад» на страницу берега и снимайте отсчёт дефлектора на каждом курсе) или позже: Компас → λ по дефлектору.</translation>
         </message>
         <message numerus="yes">
             <source>σ of one deviation {sigma:.2f}° (%n degree(s) of freedom)</source>
@@ -6000,7 +6087,7 @@ Nothing was changed in the compass log.</source>
         </message>
         <message>
             <source>&lt;b&gt;Errors of the instruments&lt;/b&gt; (for the expected error of B and C):</source>
-            <translation>&lt;b&gt;Погрешности приборов&lt;/b&gt; (для ожидаемой ошибки B и C):</translation>
+            <translation>&lt;b&gt;Ошибки приборов&lt;/b&gt; (для ожидаемой ошибки B и C):</translation>
         </message>
         <message>
             <source>Error of the deviation (°)</source>
@@ -6023,11 +6110,11 @@ Nothing was changed in the compass log.</source>
         <name>_Result</name>
         <message>
             <source>λ</source>
-            <translation>λ</translation>
+            <translation>Найденный λ</translation>
         </message>
         <message>
             <source>By the exact fit of the readings (with the deviations), and by the simplified formula: the mean of the readings aboard over the reading ashore.</source>
-            <translation>По точному уравниванию отсчётов (с учётом девиации) и по упрощённой формуле: средний отсчёт на судне, делённый на отсчёт на берегу.</translation>
+            <translation>По точному подбору по отсчётам (с учётом девиации) и по упрощённой формуле: средний отсчёт на судне, делённый на отсчёт на берегу.</translation>
         </message>
         <message>
             <source>Compass heading</source>
@@ -6039,11 +6126,11 @@ Nothing was changed in the compass log.</source>
         </message>
         <message>
             <source>&lt;b&gt;Known well enough&lt;/b&gt; for single-heading updates (better than {limit:.1f} %).</source>
-            <translation>&lt;b&gt;Известна достаточно точно&lt;/b&gt; для уточнения по одному курсу (лучше {limit:.1f} %).</translation>
+            <translation>&lt;b&gt;Известен достаточно точно&lt;/b&gt; для уточнения по одному курсу (лучше {limit:.1f} %).</translation>
         </message>
         <message>
             <source>&lt;b&gt;Not known well enough&lt;/b&gt; for single-heading updates (needs {limit:.1f} %): read the deflector again, more carefully, or on more headings.</source>
-            <translation>&lt;b&gt;Известна недостаточно точно&lt;/b&gt; для уточнения по одному курсу (нужно {limit:.1f} %): снимите отсчёты дефлектора снова, тщательнее или на большем числе курсов.</translation>
+            <translation>&lt;b&gt;Известен недостаточно точно&lt;/b&gt; для уточнения по одному курсу (нужно {limit:.1f} %): снимите отсчёты дефлектора снова, тщательнее или на большем числе курсов.</translation>
         </message>
         <message>
             <source>Deflector ashore: {shore:.2f}, spread {s:.2f}</source>
@@ -6055,7 +6142,7 @@ Nothing was changed in the compass log.</source>
         </message>
         <message>
             <source>λ exact = &lt;b&gt;{lam:.4f}&lt;/b&gt;{std}</source>
-            <translation>λ точно = &lt;b&gt;{lam:.4f}&lt;/b&gt;{std}</translation>
+            <translation>λ точный = &lt;b&gt;{lam:.4f}&lt;/b&gt;{std}</translation>
         </message>
         <message>
             <source>λ by the simplified formula (mean aboard / ashore) = {mean:.4f} (differs by {diff:+.2f} %)</source>
@@ -6103,15 +6190,15 @@ Nothing was changed in the compass log.</source>
         </message>
         <message>
             <source>&lt;b&gt;Within tolerance:&lt;/b&gt; if nothing is moved the card is off by at most {change:.1f}° (tolerance {tol:g}°). No adjustment; unless a check observation contradicts it, the card's validity is extended.</source>
-            <translation>&lt;b&gt;В пределах допуска:&lt;/b&gt; если ничего не перемещать, таблица расходится не более чем на {change:.1f}° (допуск {tol:g}°). Компенсация не нужна; если контрольное наблюдение этого не опровергнет, срок действия таблицы продлевается.</translation>
+            <translation>&lt;b&gt;В пределах допуска:&lt;/b&gt; если ничего не перемещать, таблица расходится не более чем на {change:.1f}° (допуск {tol:g}°). Уничтожение девиации не требуется; если контрольное наблюдение этого не опровергнет, срок действия таблицы продлевается.</translation>
         </message>
         <message>
             <source>&lt;b&gt;Beyond tolerance:&lt;/b&gt; the card is off by up to {change:.1f}° (tolerance {tol:g}°). Restore B and C with the correctors on the next page; the card's validity is extended only when a check observation confirms the restored card.</source>
-            <translation>&lt;b&gt;Вне допуска:&lt;/b&gt; таблица расходится до {change:.1f}° (допуск {tol:g}°). Восстановите B и C корректорами на следующей странице; срок действия таблицы продлевается, только если контрольное наблюдение подтвердит восстановленную таблицу.</translation>
+            <translation>&lt;b&gt;Вне допуска:&lt;/b&gt; таблица расходится до {change:.1f}° (допуск {tol:g}°). Восстановите B и C уничтожителями на следующей странице; срок действия таблицы продлевается, только если контрольное наблюдение подтвердит восстановленную таблицу.</translation>
         </message>
         <message>
             <source> The change is within twice its own expected error: it may be measurement error — observe again (on another heading, or with better readings) before moving the correctors.</source>
-            <translation> Изменение не превышает удвоенной собственной ожидаемой ошибки: это может быть ошибка измерения — повторите наблюдение (на другом курсе или с более точными отсчётами), прежде чем перемещать корректоры.</translation>
+            <translation> Изменение не превышает удвоенной собственной ожидаемой ошибки: это может быть ошибка измерения — повторите наблюдение (на другом курсе или с более точными отсчётами), прежде чем перемещать уничтожители.</translation>
         </message>
     </context>
     <context>
@@ -6133,15 +6220,15 @@ Nothing was changed in the compass log.</source>
         <name>_Start</name>
         <message>
             <source>Full compensation</source>
-            <translation>Полная компенсация</translation>
+            <translation>Полное уничтожение девиации</translation>
         </message>
         <message>
             <source>All five coefficients: reduce the deviation with the correctors by Airy's sequence, swing for the residual deviation, issue the card.</source>
-            <translation>Все пять коэффициентов: уничтожить девиацию корректорами по последовательности Эри, определить остаточную девиацию, выпустить таблицу.</translation>
+            <translation>Все пять коэффициентов: уменьшить девиацию уничтожителями способом Эри, определить остаточную девиацию, выпустить таблицу.</translation>
         </message>
         <message>
             <source>full</source>
-            <translation>полная</translation>
+            <translation>полное уничтожение девиации</translation>
         </message>
         <message>
             <source>update</source>
@@ -6181,7 +6268,7 @@ Nothing was changed in the compass log.</source>
         </message>
         <message>
             <source>not determined</source>
-            <translation>не определена</translation>
+            <translation>не определён</translation>
         </message>
         <message>
             <source>&lt;b&gt;{vessel}&lt;/b&gt; — {compass}&lt;br&gt;Card of {date}; λ now {lam}.</source>
@@ -6220,7 +6307,7 @@ Nothing was changed in the compass log.</source>
         </message>
         <message>
             <source>Deviation, easterly +</source>
-            <translation>Девиация, восточная +</translation>
+            <translation>Девиация, E +</translation>
         </message>
         <message>
             <source>Coefficient</source>
@@ -6259,11 +6346,11 @@ Nothing was changed in the compass log.</source>
         </message>
         <message>
             <source>Largest residual deviation of a compensated compass (degrees)</source>
-            <translation>Наибольшая остаточная девиация компенсированного компаса (градусы)</translation>
+            <translation>Наибольшая допустимая остаточная девиация (градусы)</translation>
         </message>
         <message>
             <source>A single-heading update within this needs no adjustment (degrees)</source>
-            <translation>Уточнение по одному курсу в этих пределах не требует компенсации (градусы)</translation>
+            <translation>Уточнение по одному курсу в этих пределах не требует уничтожения девиации (градусы)</translation>
         </message>
         <message>
             <source>An update that leaves the compass out of tolerance: valid this many days (0: the card's own expiry)</source>
@@ -6291,23 +6378,23 @@ Nothing was changed in the compass log.</source>
         </message>
         <message>
             <source>Heading feed: off, UDP or a serial port</source>
-            <translation>Датчик курса: выкл., UDP или последовательный порт</translation>
+            <translation>Приём курса: выкл., UDP или последовательный порт</translation>
         </message>
         <message>
             <source>Heading feed: UDP port</source>
-            <translation>Датчик курса: порт UDP</translation>
+            <translation>Приём курса: порт UDP</translation>
         </message>
         <message>
             <source>Heading feed: address to listen on, or an IEC 61162-450 multicast group</source>
-            <translation>Датчик курса: адрес для приёма или группа многоадресной рассылки IEC 61162-450</translation>
+            <translation>Приём курса: адрес для приёма или группа многоадресной рассылки IEC 61162-450</translation>
         </message>
         <message>
             <source>Heading feed: serial port</source>
-            <translation>Датчик курса: последовательный порт</translation>
+            <translation>Приём курса: последовательный порт</translation>
         </message>
         <message>
             <source>Heading feed: baud rate (4800 for NMEA 0183, 38400 for high speed)</source>
-            <translation>Датчик курса: скорость, бод (4800 для NMEA 0183, 38400 для высокой скорости)</translation>
+            <translation>Приём курса: скорость, бод (4800 для NMEA 0183, 38400 для высокой скорости)</translation>
         </message>
         <message>
             <source>Send the corrected heading (HDT from the magnetic compass)</source>

@@ -84,7 +84,7 @@ class ReadingsPage(FlowPage):
         )
         row = QHBoxLayout()
         self.entry = QLineEdit(flow.field("shore_entry"))
-        self.entry.setPlaceholderText("44.4 44.5")
+        self.entry.setPlaceholderText(" ".join(number(x, ".1f") for x in (44.4, 44.5)))
         self.entry.textEdited.connect(
             lambda text: (flow.set_field("shore_entry", text), self.refresh())
         )

@@ -183,7 +183,7 @@ class _Shore(FlowPage):
         self.body.addWidget(self.prefilled)
         form = QFormLayout()
         self.readings = QLineEdit(flow.field("shore_readings"))
-        self.readings.setPlaceholderText("44.4 44.5 44.3")
+        self.readings.setPlaceholderText(" ".join(number(x, ".1f") for x in (44.4, 44.5, 44.3)))
         form.addRow(self.tr("Shore &readings:"), self.readings)
         self.body.addLayout(form)
         self.field_here = label("", name="fieldHere")
