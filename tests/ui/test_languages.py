@@ -170,6 +170,8 @@ KEPT = {
     "Shift",
     "English",
     "Polski",
+    "Demo",  # the demonstration compass's maker, "Demo Marine"
+    "Marine",
 }
 WORD = re.compile(r"\b[A-Za-z][a-z]{3,}\b")
 
@@ -332,3 +334,79 @@ def test_every_dialog_fits_and_opens_in_its_first_field_in_the_language(
     translated: MainWindow, qtbot: QtBot
 ) -> None:
     check_dialogs(translated, qtbot)
+
+
+# --- what it prints and the manual -----------------------------------------------------------
+
+PRINTED = {
+    "ru": ("ТАБЛИЦА ДЕВИАЦИИ МАГНИТНОГО КОМПАСА", "Девиатор", "Капитан"),
+    "pl": ("TABELA DEWIACJI KOMPASU MAGNETYCZNEGO", "Kompensator (dewiator)", "Kapitan"),
+}
+
+
+@pytest.mark.parametrize("code", TRANSLATED)
+def test_the_printed_card_and_report_are_in_the_language_with_a_decimal_comma(
+    code: str, qtbot: QtBot, tmp_path: Path
+) -> None:
+    """On a new log, started in the language: its demonstration is written in it too."""
+    from compass_gui.report.card import card_print, render_card
+    from compass_gui.report.page import write_pdf
+    from compass_gui.report.survey import render_report
+    from tests.report.pdf_tools import pdf_text
+
+    translated = build_window(tmp_path / "log", language=code)
+    workspace = translated.workspace
+    log = workspace.log
+    compass = [c for v in log.vessels() if v.demo for c in log.compasses(v.id)][0]
+    first = log.cards(compass.id)[-1]  # the full compensation, with its survey
+    context = workspace.card_context(first.id)
+    pdf = tmp_path / "card.pdf"
+    write_pdf([render_card(card_print(context))], pdf)
+    text = pdf_text(pdf)
+    for words in PRINTED[code]:
+        assert words in text, (code, words)
+    assert re.search(r"\b\d+,\d°", text)  # 0,2° W: the decimal comma
+    assert not re.search(r"\b\d+\.\d°", text), "a decimal point on a Russian or Polish card"
+    report = tmp_path / "report.pdf"
+    assert first.survey_id is not None
+    write_pdf(render_report(workspace.survey_record(first.survey_id), context), report)
+    report_text = pdf_text(report)
+    assert _tr("SurveyReport", "Preparation") in report_text or re.search(r"\d,\d", report_text)
+    english, translated_words = _vocabularies(code)
+    left = sorted(
+        w
+        for w in _words(report_text + text)
+        if w in english and w not in translated_words and w not in KEPT
+    )
+    assert not left, left
+    workspace.log.close()
+
+
+def test_the_manual_opens_in_the_language(translated: MainWindow, qtbot: QtBot) -> None:
+    from compass_gui.ui.manual import show_manual
+
+    manual = show_manual(translated, "update")
+    qtbot.addWidget(manual)
+    text = manual.browser.toPlainText()
+    words = {"ru": "девиаци", "pl": "dewiacj"}[lang.current_language()]
+    assert words in text.lower()
+    assert manual.windowTitle() == _tr("ManualWindow", "Manual — Compass deviation")
+    assert manual.section == "update"
+    manual.close()
+
+
+def test_switching_with_the_manual_open_opens_it_again_in_the_new_language(
+    window: MainWindow, qtbot: QtBot
+) -> None:
+    from compass_gui.ui.manual import open_section, show_manual
+
+    manual = show_manual(window, "book")
+    assert "deviation" in manual.browser.toPlainText()
+    lang.switch_language(window, "ru")
+    assert open_section() == "book"
+    from compass_gui.ui import manual as manual_module
+
+    again = manual_module._window
+    assert again is not None and again is not manual
+    assert "девиаци" in again.browser.toPlainText().lower()
+    again.close()

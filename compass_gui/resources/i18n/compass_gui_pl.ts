@@ -5225,6 +5225,113 @@ W dzienniku kompasu nic nie zmieniono.</translation>
         </message>
     </context>
     <context>
+        <name>StateCheck</name>
+        <message>
+            <source>{what} is not a set of typed texts</source>
+            <translation>{what}: to nie jest zbiór wpisanych tekstów</translation>
+        </message>
+        <message>
+            <source>entries is not an object</source>
+            <translation>wpisy (entries) nie są obiektem</translation>
+        </message>
+        <message>
+            <source>the entry {prefix!r} has no known source</source>
+            <translation>wpis {prefix!r} ma nieznane źródło</translation>
+        </message>
+        <message>
+            <source>the entry {prefix!r}</source>
+            <translation>wpis {prefix!r}</translation>
+        </message>
+        <message>
+            <source>what the observations carry has no known source</source>
+            <translation>dane przenoszone między obserwacjami mają nieznane źródło</translation>
+        </message>
+        <message>
+            <source>what the observations carry</source>
+            <translation>dane przenoszone między obserwacjami</translation>
+        </message>
+        <message>
+            <source>the checklist is not a set of ticks</source>
+            <translation>lista przygotowania nie jest zbiorem zaznaczeń</translation>
+        </message>
+        <message>
+            <source>{what} is not a number</source>
+            <translation>{what}: to nie jest liczba</translation>
+        </message>
+        <message>
+            <source>{what} = {value!r} is out of range</source>
+            <translation>{what} = {value!r}: poza dopuszczalnym zakresem</translation>
+        </message>
+        <message>
+            <source>the running estimate is not a set of coefficients</source>
+            <translation>bieżąca ocena nie jest zbiorem współczynników</translation>
+        </message>
+        <message>
+            <source>estimate {name}</source>
+            <translation>ocena {name}</translation>
+        </message>
+        <message>
+            <source>Airy's steps are not a list of the sequence's steps</source>
+            <translation>kroki sekwencji Airy'ego nie są listą jej kroków</translation>
+        </message>
+        <message>
+            <source>Airy's step {step} is out of order</source>
+            <translation>krok {step} sekwencji Airy'ego jest nie na swoim miejscu</translation>
+        </message>
+        <message>
+            <source>the compass heading of step {step}</source>
+            <translation>kurs kompasowy kroku {step}</translation>
+        </message>
+        <message>
+            <source>the deviation of step {step}</source>
+            <translation>dewiacja kroku {step}</translation>
+        </message>
+        <message>
+            <source>step {step} does not say whether it was done</source>
+            <translation>krok {step}: brak informacji, czy został wykonany</translation>
+        </message>
+        <message>
+            <source>step {step} is unfinished but later steps follow</source>
+            <translation>krok {step} nie jest zakończony, a po nim są następne</translation>
+        </message>
+        <message>
+            <source>step {step} does not say whether the corrector moved</source>
+            <translation>krok {step}: brak informacji, czy korektor przestawiono</translation>
+        </message>
+        <message>
+            <source>the corrector positions of step {step} are not a record</source>
+            <translation>położenie korektorów w kroku {step} nie jest rekordem</translation>
+        </message>
+        <message>
+            <source>the corrector positions are not a record</source>
+            <translation>położenie korektorów nie jest rekordem</translation>
+        </message>
+        <message>
+            <source>the corrector positions cannot be read</source>
+            <translation>nie można odczytać położenia korektorów</translation>
+        </message>
+        <message>
+            <source>a yes/no value is not true or false</source>
+            <translation>wartość tak/nie nie jest ani true, ani false</translation>
+        </message>
+        <message>
+            <source>the typed fields</source>
+            <translation>wpisane pola</translation>
+        </message>
+        <message>
+            <source>no procedure is called {kind!r}</source>
+            <translation>nie ma procedury {kind!r}</translation>
+        </message>
+        <message>
+            <source>its saved state is not an object</source>
+            <translation>jego zapisany stan nie jest obiektem</translation>
+        </message>
+        <message>
+            <source>it was on a page {page!r} that this procedure does not have</source>
+            <translation>była na stronie {page!r}, której ta procedura nie ma</translation>
+        </message>
+    </context>
+    <context>
         <name>SurveyReport</name>
         <message>
             <source>full compensation</source>

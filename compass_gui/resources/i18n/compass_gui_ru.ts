@@ -5225,6 +5225,113 @@ Nothing was changed in the compass log.</source>
         </message>
     </context>
     <context>
+        <name>StateCheck</name>
+        <message>
+            <source>{what} is not a set of typed texts</source>
+            <translation>{what}: это не набор введённых текстов</translation>
+        </message>
+        <message>
+            <source>entries is not an object</source>
+            <translation>записи (entries) — не объект</translation>
+        </message>
+        <message>
+            <source>the entry {prefix!r} has no known source</source>
+            <translation>у записи {prefix!r} неизвестный источник</translation>
+        </message>
+        <message>
+            <source>the entry {prefix!r}</source>
+            <translation>запись {prefix!r}</translation>
+        </message>
+        <message>
+            <source>what the observations carry has no known source</source>
+            <translation>у данных, переносимых между наблюдениями, неизвестный источник</translation>
+        </message>
+        <message>
+            <source>what the observations carry</source>
+            <translation>данные, переносимые между наблюдениями</translation>
+        </message>
+        <message>
+            <source>the checklist is not a set of ticks</source>
+            <translation>перечень подготовки — не набор отметок</translation>
+        </message>
+        <message>
+            <source>{what} is not a number</source>
+            <translation>{what}: не число</translation>
+        </message>
+        <message>
+            <source>{what} = {value!r} is out of range</source>
+            <translation>{what} = {value!r}: вне допустимых пределов</translation>
+        </message>
+        <message>
+            <source>the running estimate is not a set of coefficients</source>
+            <translation>текущая оценка — не набор коэффициентов</translation>
+        </message>
+        <message>
+            <source>estimate {name}</source>
+            <translation>оценка {name}</translation>
+        </message>
+        <message>
+            <source>Airy's steps are not a list of the sequence's steps</source>
+            <translation>шаги способа Эри — не список шагов этого способа</translation>
+        </message>
+        <message>
+            <source>Airy's step {step} is out of order</source>
+            <translation>шаг {step} способа Эри не на своём месте</translation>
+        </message>
+        <message>
+            <source>the compass heading of step {step}</source>
+            <translation>компасный курс шага {step}</translation>
+        </message>
+        <message>
+            <source>the deviation of step {step}</source>
+            <translation>девиация шага {step}</translation>
+        </message>
+        <message>
+            <source>step {step} does not say whether it was done</source>
+            <translation>шаг {step}: не указано, выполнен ли он</translation>
+        </message>
+        <message>
+            <source>step {step} is unfinished but later steps follow</source>
+            <translation>шаг {step} не закончен, но за ним идут следующие</translation>
+        </message>
+        <message>
+            <source>step {step} does not say whether the corrector moved</source>
+            <translation>шаг {step}: не указано, перемещался ли уничтожитель</translation>
+        </message>
+        <message>
+            <source>the corrector positions of step {step} are not a record</source>
+            <translation>положение уничтожителей шага {step} — не запись</translation>
+        </message>
+        <message>
+            <source>the corrector positions are not a record</source>
+            <translation>положение уничтожителей — не запись</translation>
+        </message>
+        <message>
+            <source>the corrector positions cannot be read</source>
+            <translation>положение уничтожителей не читается</translation>
+        </message>
+        <message>
+            <source>a yes/no value is not true or false</source>
+            <translation>значение «да/нет» — не true и не false</translation>
+        </message>
+        <message>
+            <source>the typed fields</source>
+            <translation>введённые поля</translation>
+        </message>
+        <message>
+            <source>no procedure is called {kind!r}</source>
+            <translation>нет процедуры {kind!r}</translation>
+        </message>
+        <message>
+            <source>its saved state is not an object</source>
+            <translation>его сохранённое состояние — не объект</translation>
+        </message>
+        <message>
+            <source>it was on a page {page!r} that this procedure does not have</source>
+            <translation>он был на странице {page!r}, которой в этой процедуре нет</translation>
+        </message>
+    </context>
+    <context>
         <name>SurveyReport</name>
         <message>
             <source>full compensation</source>
