@@ -202,9 +202,24 @@ def _is_format(node: ast.AST) -> bool:
 
 # Qt's setters and constructors that put a text in front of the user
 SHOWN = {
-    "setText", "setPlaceholderText", "setToolTip", "setStatusTip", "setWindowTitle", "setTitle",
-    "addItem", "addTab", "setTabText", "showMessage", "QLabel", "QPushButton", "QCheckBox",
-    "QGroupBox", "QRadioButton", "QAction", "setHorizontalHeaderLabels", "setHeaderLabels",
+    "setText",
+    "setPlaceholderText",
+    "setToolTip",
+    "setStatusTip",
+    "setWindowTitle",
+    "setTitle",
+    "addItem",
+    "addTab",
+    "setTabText",
+    "showMessage",
+    "QLabel",
+    "QPushButton",
+    "QCheckBox",
+    "QGroupBox",
+    "QRadioButton",
+    "QAction",
+    "setHorizontalHeaderLabels",
+    "setHeaderLabels",
 }
 
 
