@@ -33,6 +33,7 @@ from compass_gui.core import (
     fit_swing,
     format_deviation,
     format_heading,
+    i18n,
     monte_carlo_update_errors,
     single_heading_update,
     table_headings,
@@ -721,6 +722,9 @@ def run(argv: Sequence[str] | None) -> tuple[argparse.Namespace, Document]:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    # compass-cli speaks English with a decimal point, whatever the program around it installed:
+    # its output is read by scripts (and its JSON keys never change)
+    i18n.install(None, ".")
     try:
         args, result = run(argv)
         _, as_text = COMMANDS[args.command]

@@ -298,16 +298,10 @@ class EntryEditor(QWidget):
         self.rows: dict[str, QWidget] = {}  # each field's row widget (the field, or it with a note)
         self.feed_notes: dict[str, QLabel] = {}  # beside the fields the feed fills
         self.source = QComboBox()
-        labels = {
-            "direct": self.tr("deviation typed directly"),
-            "transit": self.tr("leading line (transit)"),
-            "object": self.tr("distant object"),
-            "gyro": self.tr("gyrocompass"),
-            "gnss": self.tr("GNSS true heading"),
-            "celestial": self.tr("sun, Polaris or a star (celestial bearing)"),
-        }
+        # as the survey names each source; the celestial one says which bodies it takes
+        labels = {"celestial": self.tr("sun, Polaris or a star (celestial bearing)")}
         for key in sources:
-            self.source.addItem(labels.get(key, SOURCE_LABELS[key]), key)
+            self.source.addItem(labels.get(key) or source_name(key), key)
         self.source.currentIndexChanged.connect(self._source_changed)
         self.body = self._body_box()
         field_labels = {
