@@ -23,6 +23,7 @@ from typing import Any, NoReturn
 import numpy as np
 
 from compass_gui import __version__, cli_azimuth, cli_book, cli_field
+from compass_gui.cli_args import FORCE_RATIO_RANGE, ranged
 from compass_gui.core import (
     COEFFICIENT_NAMES,
     CompassError,
@@ -108,10 +109,6 @@ def _r(value: float, digits: int = 6) -> float:
 
 def _coefficients_json(values: dict[str, float]) -> dict[str, float]:
     return {name: _r(values[name]) for name in COEFFICIENT_NAMES}
-
-
-# Aboard, a deflector reads λ·h times what it reads ashore: about 0.5–1.2 on real ships.
-FORCE_RATIO_RANGE = (0.02, 10.0)
 
 
 def _check_force_ratios(
@@ -598,28 +595,11 @@ COMMANDS: dict[str, tuple[Handler, Callable[[Document], str]]] = {
 }
 
 
-def _ranged(
-    convert: Callable[[str], float], what: str, kind: str, low: float, high: float, between: str
-) -> Callable[[str], Any]:
-    """An argparse type: ``convert`` the text, refuse it outside [low, high] with one line."""
-
-    def parse(text: str) -> Any:
-        try:
-            value = convert(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{what} must be {kind}, got {text!r}") from None
-        if not (math.isfinite(value) and low <= value <= high):
-            raise argparse.ArgumentTypeError(f"{what} must be between {between}, got {text}")
-        return value
-
-    return parse
-
-
-_step = _ranged(float, "the step", "a number of degrees", 0.1, 90.0, "0.1 and 90 degrees")
-_trials = _ranged(int, "the number of trials", "a whole number", 2, 10**8, "2 and 10⁸")
-_seed = _ranged(int, "the seed", "a whole number", 0, 2**64 - 1, "0 and 2⁶⁴ − 1")
-_headings = _ranged(int, "the number of headings", "a whole number", 4, 360, "4 and 360")
-_noise = _ranged(float, "the noise", "a number of degrees", 0.0, 10.0, "0 and 10 degrees")
+_step = ranged(float, "the step", "a number of degrees", 0.1, 90.0, "0.1 and 90 degrees")
+_trials = ranged(int, "the number of trials", "a whole number", 2, 10**8, "2 and 10⁸")
+_seed = ranged(int, "the seed", "a whole number", 0, 2**64 - 1, "0 and 2⁶⁴ − 1")
+_headings = ranged(int, "the number of headings", "a whole number", 4, 360, "4 and 360")
+_noise = ranged(float, "the noise", "a number of degrees", 0.0, 10.0, "0 and 10 degrees")
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -31,6 +31,7 @@ import argparse
 import datetime as dt
 from typing import Any
 
+from compass_gui.cli_args import FORCE_RATIO_RANGE
 from compass_gui.core.angles import format_deviation, format_heading
 from compass_gui.core.book import BookSigma, book_verdict
 from compass_gui.core.coefficients import COEFFICIENT_NAMES, DEG_PER_RAD, ExactCoefficients
@@ -52,9 +53,6 @@ Document = dict[str, Any]
 _HELP = "B and C from the compass error book's checks on two or more headings (no swing)"
 # A check without a time is still a check: the estimate does not use the time.
 _NO_TIME = dt.datetime(1970, 1, 1, tzinfo=dt.UTC)
-# Aboard, a deflector reads λ·h times what it reads ashore: about 0.5–1.2 on real ships
-# (compass_gui.cli's FORCE_RATIO_RANGE, repeated: this module does not import the cli).
-_FORCE_RATIO_RANGE = (0.02, 10.0)
 _DEFAULT_TOLERANCE_DEG = 1.0
 
 
@@ -129,7 +127,7 @@ def _read_check(
                 f"a deflector reading needs the card's λ: give {has_lambda_path}, like 0.87"
             )
         ratio = sum(forces) / len(forces) / shore
-        low, high = _FORCE_RATIO_RANGE
+        low, high = FORCE_RATIO_RANGE
         if not low <= ratio <= high:
             raise force_field.error(
                 f"{sum(forces) / len(forces):g} is {ratio:.3g} times the shore reading {shore:g}; "

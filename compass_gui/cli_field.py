@@ -20,10 +20,10 @@ from __future__ import annotations
 
 import argparse
 import datetime as dt
-import math
 import re
 from typing import Any
 
+from compass_gui.cli_args import ranged
 from compass_gui.core.angles import format_deviation
 from compass_gui.core.errors import CompassError
 from compass_gui.core.geomag import decimal_year, earth_field
@@ -73,30 +73,26 @@ def _date(text: str) -> dt.date | dt.datetime:
     return when
 
 
-def _year(text: str) -> float:
-    try:
-        year = float(text.replace("\u2212", "-"))
-    except ValueError:
-        raise argparse.ArgumentTypeError(
-            f"year: {text!r} is not a decimal year; write it like 2026.95"
-        ) from None
-    if not (math.isfinite(year) and 1900.0 <= year < 2101.0):
-        raise argparse.ArgumentTypeError(f"year: {text} is outside 1900–2100")
-    return year
-
-
-def _height(text: str) -> float:
-    try:
-        height = float(text.replace("\u2212", "-"))
-    except ValueError:
-        raise argparse.ArgumentTypeError(
-            f"height: {text!r} is not a number of km; write it like 0 or 0.05"
-        ) from None
-    if not (math.isfinite(height) and -1.0 <= height <= 850.0):
-        raise argparse.ArgumentTypeError(
-            f"height: {text} km is outside the model's heights, −1 to 850 km; a ship is at 0"
-        )
-    return height
+_year = ranged(
+    float,
+    "the year",
+    "a decimal year",
+    1900.0,
+    2101.0,
+    "1900 and 2100",
+    example="2026.95",
+    high_open=True,
+)
+# the model's heights; a ship is at 0
+_height = ranged(
+    float,
+    "the height",
+    "a number of km",
+    -1.0,
+    850.0,
+    "−1 and 850 km (a ship is at 0)",
+    example="0 or 0.05",
+)
 
 
 def add_parser(commands: Any) -> None:

@@ -36,11 +36,14 @@ from compass_gui.core.i18n import QT_TRANSLATE_NOOP, number
 
 __all__ = [
     "DEVIATION_EXAMPLE",
+    "EMPTY_MESSAGE",
     "GYRO_ERROR_CONVENTION",
     "GYRO_ERROR_EXAMPLE",
     "GYRO_ERROR_LIMIT_DEG",
     "HEADING_EXAMPLE",
+    "UNREADABLE_MESSAGE",
     "angle_difference",
+    "clean_text",
     "format_deviation",
     "format_gyro_error",
     "format_heading",
@@ -48,6 +51,7 @@ __all__ = [
     "parse_deviation",
     "parse_gyro_error",
     "parse_heading",
+    "parse_magnitude",
     "parse_signed_angle",
     "wrap180",
     "wrap360",
@@ -96,8 +100,10 @@ _TOKEN_RE = re.compile(r"\s*(\d+(?:\.\d*)?|\.\d+)\s*(°|''|'|\")?")
 _UNIT_RANK = {"°": 0, "'": 1, "''": 2, '"': 2}
 
 # The messages every angle parser gives (the example is what this field accepts).
-_EMPTY = QT_TRANSLATE_NOOP("InputError", "is empty; write it like {example}")
-_UNREADABLE = QT_TRANSLATE_NOOP("InputError", "cannot read {text!r}; write it like {example}")
+EMPTY_MESSAGE = QT_TRANSLATE_NOOP("InputError", "is empty; write it like {example}")
+UNREADABLE_MESSAGE = QT_TRANSLATE_NOOP(
+    "InputError", "cannot read {text!r}; write it like {example}"
+)
 
 
 def wrap360(angle_deg: float) -> float:
@@ -126,13 +132,15 @@ def angle_difference(a_deg: float, b_deg: float) -> float:
     return wrap180(a_deg - b_deg)
 
 
-def _clean(text: str) -> str:
+def clean_text(text: str) -> str:
+    """An angle as typed or pasted, with typographic minus signs, primes and decimal commas
+    made what the parsers read (also used by core.position)."""
     text = text.translate(_NORMALISE).strip()
     # A decimal comma (3,5) is how most of Europe writes numbers.
     return re.sub(r"(?<=\d),(?=\d)", ".", text)
 
 
-def _magnitude(body: str) -> float | None:
+def parse_magnitude(body: str) -> float | None:
     """Parse ``12.5``, ``12°30'``, ``12 30``, ``12°30'15"``; None if it is none of them."""
     position = 0
     parts: list[tuple[str, str | None]] = []
@@ -191,9 +199,9 @@ def _parse_directed(
     letters_say: str,
 ) -> float:
     """A magnitude with its direction given by a sign or by a word/letter (before or after), not both."""
-    cleaned = _clean(text)
+    cleaned = clean_text(text)
     if not cleaned:
-        raise InputError(field, _EMPTY, example=example)
+        raise InputError(field, EMPTY_MESSAGE, example=example)
     letter_match = _LETTER_RE.match(cleaned)
     direction = 1.0
     body = cleaned
@@ -205,7 +213,7 @@ def _parse_directed(
         elif letter in minus:
             direction = -1.0
         else:
-            raise InputError(field, _UNREADABLE, text=text, example=example)
+            raise InputError(field, UNREADABLE_MESSAGE, text=text, example=example)
     sign = 1.0
     if body and body[0] in "+-":
         if letter_match:
@@ -221,9 +229,9 @@ def _parse_directed(
             )
         sign = -1.0 if body[0] == "-" else 1.0
         body = body[1:].strip()
-    magnitude = _magnitude(body)
+    magnitude = parse_magnitude(body)
     if magnitude is None:
-        raise InputError(field, _UNREADABLE, text=text, example=example)
+        raise InputError(field, UNREADABLE_MESSAGE, text=text, example=example)
     return sign * direction * magnitude
 
 
@@ -323,12 +331,12 @@ def parse_heading(
     (45.5, 0.0)
     """
     if isinstance(text, str):
-        cleaned = _clean(text)
+        cleaned = clean_text(text)
         if not cleaned:
-            raise InputError(field, _EMPTY, example=HEADING_EXAMPLE)
-        value = _magnitude(cleaned)
+            raise InputError(field, EMPTY_MESSAGE, example=HEADING_EXAMPLE)
+        value = parse_magnitude(cleaned)
         if value is None:
-            raise InputError(field, _UNREADABLE, text=text, example=HEADING_EXAMPLE)
+            raise InputError(field, UNREADABLE_MESSAGE, text=text, example=HEADING_EXAMPLE)
     else:
         value = _finite(text, field, HEADING_EXAMPLE)
     if not 0.0 <= value <= 360.0:

@@ -28,7 +28,7 @@ import math
 import re
 from dataclasses import dataclass
 
-from compass_gui.core.angles import _EMPTY, _UNREADABLE, _clean, _magnitude
+from compass_gui.core.angles import EMPTY_MESSAGE, UNREADABLE_MESSAGE, clean_text, parse_magnitude
 from compass_gui.core.errors import InputError
 from compass_gui.core.i18n import QT_TRANSLATE_NOOP, number
 
@@ -89,9 +89,9 @@ def _coordinate(
     text: str, field: str, positive: str, negative: str, limit: float, example: str
 ) -> float:
     """One latitude or longitude: a magnitude with a hemisphere letter or a sign, not both."""
-    cleaned = _clean(text)
+    cleaned = clean_text(text)
     if not cleaned:
-        raise InputError(field, _EMPTY, example=example)
+        raise InputError(field, EMPTY_MESSAGE, example=example)
     letter = ""
     body = cleaned
     if body[0].upper() in "NSEW":
@@ -123,9 +123,9 @@ def _coordinate(
             )
         sign = -1.0 if body[0] == "-" else 1.0
         body = body[1:].strip()
-    magnitude = _magnitude(body)
+    magnitude = parse_magnitude(body)
     if magnitude is None:
-        raise InputError(field, _UNREADABLE, text=text, example=example)
+        raise InputError(field, UNREADABLE_MESSAGE, text=text, example=example)
     value = sign * magnitude * (-1.0 if letter == negative else 1.0)
     if abs(value) > limit:
         raise InputError(
@@ -227,12 +227,12 @@ def parse_position(text: str, field: str = QT_TRANSLATE_NOOP("InputField", "posi
     """
     if not isinstance(text, str):
         raise InputError(field, _EXPECTED_TEXT, example=POSITION_EXAMPLE, value=text)
-    cleaned = _clean(_decimal_commas(text))
+    cleaned = clean_text(_decimal_commas(text))
     if not cleaned:
-        raise InputError(field, _EMPTY, example=POSITION_EXAMPLE)
+        raise InputError(field, EMPTY_MESSAGE, example=POSITION_EXAMPLE)
     parts = _split(cleaned)
     if parts is None or not all(parts):
-        raise InputError(field, _UNREADABLE, text=text, example=POSITION_EXAMPLE)
+        raise InputError(field, UNREADABLE_MESSAGE, text=text, example=POSITION_EXAMPLE)
     latitude, longitude = parts
     if re.search(r"[EWew]", latitude) and re.search(r"[NSns]", longitude):
         raise InputError(
@@ -281,7 +281,7 @@ def parse_utc(
         raise InputError(field, _EXPECTED_TEXT, example=TIME_EXAMPLE, value=text)
     match = _TIME.match(text.strip())
     if match is None:
-        raise InputError(field, _UNREADABLE, text=text, example=TIME_EXAMPLE)
+        raise InputError(field, UNREADABLE_MESSAGE, text=text, example=TIME_EXAMPLE)
     zone = (match.group("zone") or "").upper()
     if not zone and not assume_utc:
         raise InputError(

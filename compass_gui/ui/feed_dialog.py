@@ -322,6 +322,11 @@ class FeedDialog(QDialog):
 
 
 def _is_address(text: str) -> bool:
+    """A whole IPv4 address (four numbers) or an IPv6 one.
+
+    Not QHostAddress: it takes the old short forms too, so "192.168.1", typed
+    half-way, would be 192.168.0.1 — another machine, without a word.
+    """
     parts = text.split(".")
     if len(parts) == 4 and all(p.isdigit() and int(p) <= 255 for p in parts):
         return True
