@@ -11,9 +11,14 @@ from PySide6.QtCore import Qt
 from PySide6.QtGui import QColor
 from pytestqt.qtbot import QtBot
 
-from compass_gui.core.records import CompassCheck
 from compass_gui.ui.main_window import MainWindow
-from tests.ui.test_book_view import HERE, _book, _card_deviation, _own_vessel, _typed
+from tests.ui.test_book_view import (
+    _book,
+    _card_deviation,
+    _own_vessel,
+    _typed,
+    add_checks_b_moved,
+)
 
 HEADINGS = (0.0, 90.0, 180.0, 270.0, 45.0, 135.0, 225.0)  # then 315° typed: eight checks
 LEGEND = "B, C by the compass error book"
@@ -22,19 +27,10 @@ LEGEND = "B, C by the compass error book"
 def _drifting_checks(window: MainWindow, compass_id: int, moved_b: float = 3.0) -> None:
     """Checks a watch apart as if B grew steadily from the card's by up to ``moved_b`` degrees."""
     start = dt.datetime.now(dt.UTC) - dt.timedelta(hours=4 * len(HEADINGS))
-    for k, heading in enumerate(HEADINGS):
-        moved = moved_b * (k + 1) / (len(HEADINGS) + 1)
-        deviation = _card_deviation(window, heading) + moved * math.sin(math.radians(heading))
-        window.workspace.add_check(
-            CompassCheck(
-                compass_id,
-                start + dt.timedelta(hours=4 * k),
-                heading,
-                round(deviation, 2),
-                source="gyro",
-                position=HERE,
-            )
-        )
+    count = len(HEADINGS)
+    moved = [moved_b * (k + 1) / (count + 1) for k in range(count)]
+    times = [start + dt.timedelta(hours=4 * k) for k in range(count)]
+    add_checks_b_moved(window, compass_id, HEADINGS, moved, times)
 
 
 def test_the_history_draws_the_books_b_and_c_at_each_check_since_the_card(

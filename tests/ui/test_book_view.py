@@ -5,6 +5,7 @@ from __future__ import annotations
 import datetime as dt
 import math
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Literal
@@ -127,21 +128,29 @@ def test_a_check_is_left_out_and_taken_in_again_and_stays_in_the_book(
     assert book_rows(view)[1][8] == ""
 
 
-def _off_checks(window: MainWindow, compass_id: int, moved_b: float = 3.0) -> None:
-    """Eight checks on a swing's headings as if B had moved by ``moved_b`` degrees."""
-    now = dt.datetime.now(dt.UTC)
-    for k, heading in enumerate(range(0, 360, 45)):
-        deviation = _card_deviation(window, heading) + moved_b * math.sin(math.radians(heading))
+def add_checks_b_moved(
+    window: MainWindow,
+    compass_id: int,
+    headings: Sequence[float],
+    moved_b: Sequence[float],
+    times: Sequence[dt.datetime],
+) -> None:
+    """Checks by gyro on ``headings`` at ``times``, as if B had moved from the card's by ``moved_b``."""
+    for heading, moved, when in zip(headings, moved_b, times, strict=True):
+        deviation = _card_deviation(window, heading) + moved * math.sin(math.radians(heading))
         window.workspace.add_check(
             CompassCheck(
-                compass_id,
-                now - dt.timedelta(minutes=10 * (8 - k)),
-                float(heading),
-                round(deviation, 2),
-                source="gyro",
-                position=HERE,
+                compass_id, when, float(heading), round(deviation, 2), source="gyro", position=HERE
             )
         )
+
+
+def _off_checks(window: MainWindow, compass_id: int, moved_b: float = 3.0) -> None:
+    """Eight checks on a swing's headings, ten minutes apart, as if B had moved by ``moved_b``."""
+    now = dt.datetime.now(dt.UTC)
+    headings = [float(h) for h in range(0, 360, 45)]
+    times = [now - dt.timedelta(minutes=10 * (8 - k)) for k in range(8)]
+    add_checks_b_moved(window, compass_id, headings, [moved_b] * 8, times)
 
 
 def test_the_book_says_the_card_is_off_and_offers_a_new_card(

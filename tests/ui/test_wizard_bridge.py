@@ -32,7 +32,7 @@ from pytestqt.qtbot import QtBot
 from compass_gui.ui.main_window import MainWindow
 from compass_gui.ui.wizards.common import LIST_ROWS, SMALL_SCREEN, FlowWizard, ObservationList
 from tests.ui.helpers import when_modal
-from tests.ui.test_wizard_walk import KINDS, fields_of, visible_texts, walk
+from tests.ui.test_wizard_walk import KINDS, fields_of, visible_texts, walk, walk_to
 from tests.ui.test_wizards import _start, _tick, _type
 
 WIDTH, HEIGHT = SMALL_SCREEN
@@ -434,10 +434,7 @@ def test_a_swing_by_gyro_types_the_error_and_variation_once(
 ) -> None:
     from tests.ui.test_wizards import _fill
 
-    walked = walk(qtbot, window, "full")
-    for wizard in walked:
-        if wizard.currentPage().page_name == "swing":
-            break
+    wizard = walk_to(qtbot, window, "full", "swing")
     page = wizard.currentPage()
     _fill(
         qtbot,

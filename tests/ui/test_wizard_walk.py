@@ -161,6 +161,14 @@ def walk(qtbot: QtBot, window: MainWindow, kind: str) -> Walk:
     return Walk(qtbot, open_kind(window, kind), kind)
 
 
+def walk_to(qtbot: QtBot, window: MainWindow, kind: str, page: str) -> FlowWizard:
+    """The wizard of ``kind`` on a new compass, walked (every earlier page filled) to ``page``."""
+    for wizard in walk(qtbot, window, kind):
+        if wizard.currentPage().page_name == page:
+            return wizard
+    raise AssertionError(f"the {kind} wizard has no page {page!r}")
+
+
 def fields_of(widget: QWidget) -> dict[str, str]:
     """Every input widget under ``widget``, by its path of object names and place, with what it shows."""
     values: dict[str, str] = {}

@@ -231,12 +231,9 @@ def test_the_body_list_has_the_sun_polaris_and_the_stars_and_is_searched_by_typi
 def test_position_and_time_kept_through_a_swing_the_time_taken_anew(
     window: MainWindow, qtbot: QtBot
 ) -> None:
-    from tests.ui.test_wizard_walk import walk
+    from tests.ui.test_wizard_walk import walk_to
 
-    walked = walk(qtbot, window, "full")
-    for wizard in walked:
-        if wizard.currentPage().page_name == "swing":
-            break
+    wizard = walk_to(qtbot, window, "full", "swing")
     page = wizard.currentPage()
     editor = page.editor
     _fill(qtbot, editor, compass="000", deviation="1.0E", position=GDANSK, time="07:58:10")
@@ -346,12 +343,9 @@ def test_no_position_anywhere_offers_no_variation_and_no_h(
 
 def test_a_swing_by_the_sun_fits_the_ship(window: MainWindow, qtbot: QtBot) -> None:
     """Eight headings by the sun's bearing, the time typed for each: the fit finds the ship."""
-    from tests.ui.test_wizard_walk import walk
+    from tests.ui.test_wizard_walk import walk_to
 
-    walked = walk(qtbot, window, "full")
-    for wizard in walked:
-        if wizard.currentPage().page_name == "swing":
-            break
+    wizard = walk_to(qtbot, window, "full", "swing")
     page = wizard.currentPage()
     editor = page.editor
     ship = Ship.example("compensated")
