@@ -42,6 +42,7 @@ from compass_gui.core.records import (
     COMPASS_POSITIONS,
     MAIN_PHASE,
     MUST_BE_ONE_OF,
+    RESIDUAL_TOLERANCE_LIMITS,
     Card,
     CardConditions,
     Compass,
@@ -263,6 +264,8 @@ def card_to_document(issued: IssuedCard) -> dict[str, Any]:
         "constants": ShieldingConstants.from_coefficients(card.coefficients).as_dict(),
         "correctors": card.correctors.as_dict(),
         "conditions": card.conditions.as_dict(),
+        # the limit the card was issued under (null: it recorded none)
+        "residual_tolerance_deg": card.residual_tolerance_deg,
     }
     if card.update is not None:
         document["update"] = card.update.as_dict()
@@ -491,6 +494,23 @@ def read_conditions(field: Field | None) -> CardConditions:
 MAX_CARD_NUMBER = 1_000_000
 
 
+def _read_tolerance(field: Field | None) -> float | None:
+    """The residual tolerance a card was issued under; None for a file that does not say (older ones)."""
+    if field is None:
+        return None
+    low, high = RESIDUAL_TOLERANCE_LIMITS
+    return field.bounded(
+        low,
+        high,
+        "3",
+        message=QT_TRANSLATE_NOOP(
+            "InputError",
+            "{value:g} is outside {low:g}–{high:g} for the residual tolerance in degrees; "
+            "write it like {example}",
+        ),
+    )
+
+
 def card_from_document(doc: Field) -> IssuedCard:
     """Read a card document (as exported, or as little as vessel, compass, date, coefficients, λ)."""
     doc._object()
@@ -510,6 +530,7 @@ def card_from_document(doc: Field) -> IssuedCard:
     update = _read_update(doc["update"]) if doc.has("update") else None
     correctors = _read_correctors(doc.get("correctors"))
     conditions = read_conditions(doc.get("conditions"))
+    tolerance = _read_tolerance(doc.get("residual_tolerance_deg"))
     issued = _date(doc["date"])
     # may be before the date: an update that left the compass out of tolerance keeps the old expiry
     valid_until = _date(doc["valid_until"]) if doc.has("valid_until") else None
@@ -527,6 +548,7 @@ def card_from_document(doc: Field) -> IssuedCard:
             notes=_text(doc, "notes", 4000),
             update=update,
             conditions=conditions,
+            residual_tolerance_deg=tolerance,
         )
     except InputError:
         raise

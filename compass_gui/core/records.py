@@ -21,6 +21,7 @@ from compass_gui.core.errors import InputError
 from compass_gui.core.i18n import QT_TRANSLATE_NOOP, format_text, translate
 from compass_gui.core.model import DeviationModel
 from compass_gui.core.position import Position
+from compass_gui.core.settings import RESIDUAL_TOLERANCE_DEG
 from compass_gui.core.swing import Observation
 
 __all__ = [
@@ -39,6 +40,7 @@ __all__ = [
     "LogObservation",
     "MAIN_PHASE",
     "MagnetSet",
+    "RESIDUAL_TOLERANCE_LIMITS",
     "Survey",
     "SurveyRecord",
     "UpdateRecord",
@@ -501,6 +503,13 @@ def _optional_finite(value: Any) -> float | None:
     return None if value is None else _finite(value)
 
 
+# the residual tolerance a card may record, degrees: what the setting allows
+RESIDUAL_TOLERANCE_LIMITS: tuple[float, float] = (
+    float(RESIDUAL_TOLERANCE_DEG.minimum or 0.0),
+    float(RESIDUAL_TOLERANCE_DEG.maximum or 90.0),
+)
+
+
 @dataclass(frozen=True)
 class Card(_Stored):
     """A deviation card: one per compensation or update, never overwritten."""
@@ -520,6 +529,10 @@ class Card(_Stored):
     update: UpdateRecord | None = None
     conditions: CardConditions = field(default_factory=CardConditions)
     id: int | None = None
+    # the largest residual deviation allowed when the card was issued (the log's setting then),
+    # printed and judged against for good; None for a card issued before the log kept it, or
+    # imported from a file that does not say (the printer then says it takes today's setting)
+    residual_tolerance_deg: float | None = None
     # the tables the card was issued with (core.card_check): kept by the log, checked before use
     seal: tuple[float, ...] = field(default=(), repr=False, compare=False)
     # why the log could not read this card whole ('' if it could): such a card is never used
@@ -537,6 +550,24 @@ class Card(_Stored):
                 QT_TRANSLATE_NOOP("InputField", "lambda"),
                 QT_TRANSLATE_NOOP("InputError", "λ = {value:g} is not a shielding coefficient"),
                 value=self.lam,
+            )
+        tolerance = self.residual_tolerance_deg
+        low, high = RESIDUAL_TOLERANCE_LIMITS
+        if tolerance is not None and not (
+            isinstance(tolerance, int | float)
+            and not isinstance(tolerance, bool)
+            and math.isfinite(tolerance)
+            and low <= tolerance <= high
+        ):
+            raise InputError(
+                QT_TRANSLATE_NOOP("InputField", "residual tolerance"),
+                QT_TRANSLATE_NOOP(
+                    "InputError",
+                    "{value} is not a residual tolerance (between {low:g}° and {high:g}°)",
+                ),
+                value=tolerance,
+                low=low,
+                high=high,
             )
 
     def age_days(self, today: dt.date) -> int:
@@ -725,8 +756,9 @@ class IssuedCard:
     previous: tuple[int, str] | None = None
     table: tuple[Observation, ...] = ()
     is_current: bool = False  # the card in force for its compass in the log (never for a file)
-    # the largest residual deviation allowed (the log's setting, given by the workspace);
-    # None for a card from a file: the printer then judges it by the setting's default
+    # the limit to judge the card by when it recorded none (card.residual_tolerance_deg is
+    # None): the log's setting today, given by the workspace; None for a card from a file, judged
+    # by the setting's default. A card's own limit always comes first (report.card.card_standing).
     residual_tolerance_deg: float | None = None
 
     @property

@@ -89,6 +89,9 @@ class Standing:
     limit_deg: float  # the residual tolerance it is judged against
     mark: str
     reason: str
+    # the limit is the card's own, recorded when it was issued; False: the card recorded none
+    # (issued before the log kept it, or from a file without it) and the limit in use now stands in
+    limit_recorded: bool = True
 
     @property
     def beyond_limit(self) -> bool:
@@ -101,8 +104,26 @@ class Standing:
 
     @property
     def statement(self) -> str:
-        """``Largest residual deviation 2.4° (limit 3°) on compass heading 315°: within the limit``."""
-        if self.beyond_limit:
+        """``Largest residual deviation 2.4° (limit 3°) on compass heading 315°: within the limit``.
+
+        A limit the card did not record says so: ``(limit 3° in use now; the card recorded
+        none)`` — the log's setting today, or compass-cli's default.
+        """
+        if not self.limit_recorded:
+            template = (
+                translate(
+                    "CardReport",
+                    "Largest residual deviation {largest}° (limit {limit:g}° in use now; the card "
+                    "recorded none) on compass heading {heading}: BEYOND THE LIMIT",
+                )
+                if self.beyond_limit
+                else translate(
+                    "CardReport",
+                    "Largest residual deviation {largest}° (limit {limit:g}° in use now; the card "
+                    "recorded none) on compass heading {heading}: within the limit",
+                )
+            )
+        elif self.beyond_limit:
             template = translate(
                 "CardReport",
                 "Largest residual deviation {largest}° (limit {limit:g}°) on compass heading "
@@ -132,13 +153,20 @@ def _magnitude(value: float, limit: float) -> str:
 
 
 def card_standing(document: IssuedCard) -> Standing:
-    """The card's largest residual deviation against the limit, and the mark it must carry."""
+    """The card's largest residual deviation against the limit, and the mark it must carry.
+
+    The limit is the one the card was issued under (``card.residual_tolerance_deg``); a card
+    that recorded none is judged by the one the document brings (the log's setting today), or
+    else the setting's default, and its standing says the limit was not recorded.
+    """
     card = document.card
-    limit = (
-        document.residual_tolerance_deg
-        if document.residual_tolerance_deg is not None
-        else RESIDUAL_TOLERANCE_DEG.default
-    )
+    recorded = card.residual_tolerance_deg is not None
+    if card.residual_tolerance_deg is not None:
+        limit = card.residual_tolerance_deg
+    elif document.residual_tolerance_deg is not None:
+        limit = document.residual_tolerance_deg
+    else:
+        limit = RESIDUAL_TOLERANCE_DEG.default
     largest, heading = document.model.max_deviation()
     largest = abs(largest)
     reasons: list[str] = []
@@ -181,7 +209,7 @@ def card_standing(document: IssuedCard) -> Standing:
         )
     if mark and (largest > limit or mark == NOT_ADJUSTED):
         reasons.append(translate("CardReport", "The compass needs adjusting."))
-    return Standing(largest, heading, limit, mark, " ".join(reasons))
+    return Standing(largest, heading, limit, mark, " ".join(reasons), limit_recorded=recorded)
 
 
 @dataclass(frozen=True)
@@ -560,6 +588,23 @@ def _lines(
     return lines
 
 
+def _statement(page: Page, x: float, y: float, width: float, statement: str) -> float:
+    """The largest residual deviation against the limit, bold; returns the last line's baseline.
+
+    On one line at 10 pt, or smaller down to 8 pt; a longer one (a limit not
+    recorded with the card, said in full, in a long translation) is wrapped at
+    9 pt rather than shrunk out of legibility.
+    """
+    size = fit_size([statement], width, 10, "bold")
+    lines = [statement]
+    if size < 8.0:
+        lines = _lines(statement, width, 9.0, most=3, weight="bold")
+        size = fit_size(lines, width, 9.0, "bold")
+    for index, line in enumerate(lines):
+        page.text(x, y + 3.8 * index, line, size=size, weight="bold")
+    return y + 3.8 * (len(lines) - 1)
+
+
 def _mark_box(page: Page, x: float, y: float, w: float, standing: Standing) -> float:
     """The framed NOT ADJUSTED / PROVISIONAL mark with its reason; returns its bottom."""
     reason = _lines(standing.reason, w - 5.0, 8.0, most=5, weight="bold")
@@ -821,14 +866,7 @@ def render_card(printed: CardPrint, paper: str = "A4") -> Figure:
         page.line(page.width / 2, header_y - 4.0, page.width / 2, bottom, 0.8)
         y = bottom + 5.5
         if standing is not None:
-            statement = standing.statement
-            page.text(
-                margin,
-                y,
-                statement,
-                size=fit_size([statement], right - margin, 10, "bold"),
-                weight="bold",
-            )
+            y = _statement(page, margin, y, right - margin, standing.statement)
 
         # the curve, with the observed points, in what is left above the signatures (none if too little)
         plot_top = y + 4.0

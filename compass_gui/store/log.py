@@ -40,6 +40,7 @@ from compass_gui.core.record_json import read_conditions
 from compass_gui.core.records import (
     CARD_KINDS,
     CHECK_SOURCES,
+    RESIDUAL_TOLERANCE_LIMITS,
     Card,
     CardConditions,
     CardKind,
@@ -237,6 +238,20 @@ def _stored_conditions(stored: object) -> CardConditions:
     except InputError as error:  # not JSON at all (or NaN in it): the column is the field
         raise error.with_field("conditions") from None
     return read_conditions(Field(value, "conditions"))
+
+
+def _stored_tolerance(stored: object) -> float | None:
+    """A card's residual tolerance column; None where none was recorded or it cannot be read.
+
+    Never a reason to refuse the card: a value that is not a number, or not a
+    tolerance, is taken as not recorded, and the printed card then says it
+    judges by today's setting (report.card).
+    """
+    if isinstance(stored, bool) or not isinstance(stored, int | float):
+        return None
+    low, high = RESIDUAL_TOLERANCE_LIMITS
+    number = float(stored)
+    return number if math.isfinite(number) and low <= number <= high else None
 
 
 def _utc_text(when: dt.datetime | None) -> str | None:
@@ -929,6 +944,7 @@ class CompassLog:
             survey_id=row["survey_id"],
             update=UpdateRecord.from_dict(update) if update else None,
             conditions=_stored_conditions(row["conditions"]),
+            residual_tolerance_deg=_stored_tolerance(row["residual_tolerance_deg"]),
             id=row["id"],
             seal=tuple(json.loads(row["seal"])) if row["seal"] else (),
         )
@@ -1006,8 +1022,8 @@ class CompassLog:
         cursor = self._db.execute(
             """INSERT INTO card (compass_id, survey_id, previous_id, kind, issued, valid_until, observer, place,
                    coef_a, coef_b, coef_c, coef_d, coef_e, lambda, correctors, update_record, notes, created, seal,
-                   conditions)
-               VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)""",
+                   conditions, residual_tolerance_deg)
+               VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)""",
             (
                 card.compass_id,
                 card.survey_id,
@@ -1029,6 +1045,7 @@ class CompassLog:
                 _now(),
                 json.dumps(card_seal(card.coefficients)),
                 conditions,
+                card.residual_tolerance_deg,
             ),
         )
         return self.card(cursor.lastrowid)

@@ -131,6 +131,13 @@ MIGRATIONS: tuple[str, ...] = (
     );
     CREATE INDEX compass_check_observed ON compass_check(compass_id, observed);
     """,
+    # 6: the largest residual deviation allowed when the card was issued (core.records.Card
+    # .residual_tolerance_deg, degrees), printed on it for good; NULL for every card of an older
+    # log (its limit was never recorded: the printer says it takes today's setting). No CHECK:
+    # the log reads the value itself and takes one it cannot read as not recorded.
+    """
+    ALTER TABLE card ADD COLUMN residual_tolerance_deg REAL;
+    """,
 )
 
 SCHEMA_VERSION = len(MIGRATIONS)

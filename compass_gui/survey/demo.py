@@ -27,6 +27,7 @@ from compass_gui.core.records import (
     UpdateRecord,
     Vessel,
 )
+from compass_gui.core.settings import RESIDUAL_TOLERANCE_DEG
 from compass_gui.core.simulator import Ship
 from compass_gui.core.single import single_heading_update
 from compass_gui.core.swing import Observation, fit_swing
@@ -152,6 +153,7 @@ def _full_compensation(
             place=translate("Demo", "Demo roads"),
             valid_until=day + dt.timedelta(days=365),
             notes=translate("Demo", "Demonstration data made by the ship simulator."),
+            residual_tolerance_deg=log.setting(RESIDUAL_TOLERANCE_DEG),
             conditions=CardConditions(
                 position=format_text(
                     translate("Demo", "{position} (demonstration)"),
@@ -287,5 +289,6 @@ def _update(
             previous_id=card.id,
             survey_id=survey.id,
             update=record,
+            residual_tolerance_deg=log.setting(RESIDUAL_TOLERANCE_DEG),
         )
     )

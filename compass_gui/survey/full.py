@@ -520,6 +520,8 @@ class FullCompensationFlow(SurveyFlow):
             previous_id=self.card.id if self.card else None,
             survey_id=self.survey.id,
             conditions=self.conditions(),
+            # the limit in force now, printed on the card for good (a later setting changes nothing)
+            residual_tolerance_deg=self.residual_tolerance_deg,
         )
 
     def used_observations(self) -> list[LogObservation]:

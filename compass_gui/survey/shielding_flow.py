@@ -19,6 +19,7 @@ from compass_gui.core.errors import CompassError, InputError, error_text
 from compass_gui.core.i18n import QT_TRANSLATE_NOOP, format_text, translate
 from compass_gui.core.model import largest_difference
 from compass_gui.core.records import Card, LogObservation
+from compass_gui.core.settings import RESIDUAL_TOLERANCE_DEG
 from compass_gui.core.shielding import LambdaFit, fit_lambda
 from compass_gui.core.swing import Observation
 from compass_gui.store.log import CompassLog
@@ -250,6 +251,8 @@ class LambdaFlow(SurveyFlow):
             survey_id=self.survey.id,
             update=None,
             conditions=self.conditions(),  # this survey's, not the card's it was made from
+            # the limit in force now, not the old card's: printed on this card for good
+            residual_tolerance_deg=self.log.setting(RESIDUAL_TOLERANCE_DEG),
             seal=(),  # a new card: the log seals it with its own tables
         )
 

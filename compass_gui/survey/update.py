@@ -29,7 +29,11 @@ from compass_gui.core.i18n import QT_TRANSLATE_NOOP, translate
 from compass_gui.core.model import DeviationModel
 from compass_gui.core.position import format_position, format_utc
 from compass_gui.core.records import Card, CompassCheck, LogObservation, UpdateRecord
-from compass_gui.core.settings import PROVISIONAL_VALIDITY_DAYS, UPDATE_TOLERANCE_DEG
+from compass_gui.core.settings import (
+    PROVISIONAL_VALIDITY_DAYS,
+    RESIDUAL_TOLERANCE_DEG,
+    UPDATE_TOLERANCE_DEG,
+)
 from compass_gui.core.single import UpdateResult, single_heading_update
 from compass_gui.store.log import CompassLog
 from compass_gui.survey.entries import (
@@ -600,6 +604,8 @@ class UpdateFlow(SurveyFlow):
             survey_id=self.survey.id,
             update=record,
             conditions=self.conditions(),  # this update's, not the card's it was made from
+            # the limit in force now, not the old card's: printed on this card for good
+            residual_tolerance_deg=self.log.setting(RESIDUAL_TOLERANCE_DEG),
             seal=(),  # a new card: the log seals it with its own tables
         )
 

@@ -362,8 +362,12 @@ class Workspace:
         # (a swing that cannot be read, e.g. a reading stored as NaN, came back as damage)
         what = f"card {issued.number} of {issued.card.issued.isoformat()} ({issued.compass.label})"
         check_card(issued.card, what)
-        # the printed card states its largest residual deviation against this limit
-        return replace(issued, residual_tolerance_deg=self.log.setting(RESIDUAL_TOLERANCE_DEG))
+        # the printed card states its largest residual deviation against the limit it was issued
+        # under; only a card that recorded none (issued before the log kept it, or imported from
+        # a file without it) is judged by today's setting, and the printer says so
+        recorded = issued.card.residual_tolerance_deg
+        limit = recorded if recorded is not None else self.log.setting(RESIDUAL_TOLERANCE_DEG)
+        return replace(issued, residual_tolerance_deg=limit)
 
     def current_card_context(self, compass_id: int) -> IssuedCard | None:
         card = self.log.current_card(compass_id)
@@ -628,6 +632,8 @@ class Workspace:
             survey_id=None,  # made from the book, not from a survey
             update=None,  # not a single-heading update: the book has its own record, the checks
             conditions=CardConditions(delta_source="; ".join(sources)),
+            # the limit in force now, not the old card's: printed on this card for good
+            residual_tolerance_deg=self.log.setting(RESIDUAL_TOLERANCE_DEG),
             seal=(),  # a new card: the log seals it with its own tables
             damage="",
         )
@@ -636,11 +642,13 @@ class Workspace:
         """Store a card made in the window from the log's own records (the book's), on its compass.
 
         The log checks and seals it as every card (add_card); the compass must
-        exist. A backup follows, as after a finished survey (its failure is
+        exist. A card that brings no residual tolerance gets the setting's now. A backup follows, as after a finished survey (its failure is
         not the card's: the card is stored, and the backup at the next start
         or survey makes up for it).
         """
         self.log.compass(card.compass_id)  # RecordNotFoundError for a compass deleted meanwhile
+        if card.residual_tolerance_deg is None:  # issued now: under the limit in force now
+            card = replace(card, residual_tolerance_deg=self.log.setting(RESIDUAL_TOLERANCE_DEG))
         with self.log.transaction():
             stored = self.log.add_card(card)
         with suppress(StoreError, OSError):

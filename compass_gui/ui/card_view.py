@@ -364,7 +364,13 @@ class CardView(QWidget):
         self.step.blockSignals(False)
         self.body.setVisible(context is not None)
         self.empty.setVisible(context is None)
-        self.plot_slot.call("show_card", context, options.residual_tolerance_deg)
+        # the card's own limit, recorded when it was issued (the setting only for one without)
+        limit = (
+            context.residual_tolerance_deg
+            if context is not None and context.residual_tolerance_deg is not None
+            else options.residual_tolerance_deg
+        )
+        self.plot_slot.call("show_card", context, limit)
         if context is None:
             self.title.setText(heading)
             self.subtitle.setText("")

@@ -5,6 +5,7 @@ from __future__ import annotations
 import datetime as dt
 import math
 import re
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -45,7 +46,10 @@ COMPASS = Compass(1, serial="K-1")
 
 
 def _document(card: Card, limit: float | None = 3.0) -> IssuedCard:
-    return IssuedCard(VESSEL, COMPASS, card, (), 2, (1, "2026-01-05"), residual_tolerance_deg=limit)
+    """The card as issued under ``limit`` (recorded with it); None: a card that recorded none."""
+    if limit is not None:
+        card = replace(card, residual_tolerance_deg=limit)
+    return IssuedCard(VESSEL, COMPASS, card, (), 2, (1, "2026-01-05"))
 
 
 def _flat(path: Path, page: int | None = None) -> str:
@@ -159,7 +163,7 @@ def test_an_unadjusted_update_is_marked_not_adjusted(tmp_path: Path) -> None:
         (_update(adjusted=True), 3.0, "not yet confirmed by a check observation"),
         (_update(adjusted=True, confirmed=False), 3.0, "contradicts this card"),
         (_full(SHIP.coefficients()), 3.0, "exceeds the limit 3°"),  # a compensation beyond it
-        (_full(), 1.5, "exceeds the limit 1.5°"),  # the log's setting is the limit
+        (_full(), 1.5, "exceeds the limit 1.5°"),  # the card's own limit is the limit
     ],
 )
 def test_a_card_beyond_tolerance_is_marked_provisional(

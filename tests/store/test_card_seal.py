@@ -114,6 +114,7 @@ def test_cards_of_an_older_log_are_sealed_when_it_is_opened(tmp_path: Path) -> N
     for column in ("lat", "lon", "observed"):  # added by migration 4
         raw.execute(f"ALTER TABLE observation DROP COLUMN {column}")
     raw.execute("DROP TABLE compass_check")  # added by migration 5
+    raw.execute("ALTER TABLE card DROP COLUMN residual_tolerance_deg")  # added by migration 6
     raw.commit()
     raw.close()
     with CompassLog.open(tmp_path) as log:

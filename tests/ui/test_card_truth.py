@@ -176,3 +176,20 @@ def test_the_fit_page_says_when_the_card_will_have_no_lambda(
     wizard.reject()
     card = flow.finish()
     assert card.lam is None and "single-heading updates need it" in card.notes
+
+
+def test_the_card_view_draws_the_limit_the_card_was_issued_with(
+    window: MainWindow, qtbot: QtBot
+) -> None:
+    """A changed setting does not move an old card's tolerance lines (the printed card neither)."""
+    from compass_gui.core.settings import RESIDUAL_TOLERANCE_DEG
+    from compass_gui.ui.lazy_plot import LazyPlot
+
+    qtbot.waitUntil(lambda: all(slot.built for slot in window.findChildren(LazyPlot)))
+    context = window.context
+    assert context is not None and context.card.residual_tolerance_deg is not None
+    issued_with = context.card.residual_tolerance_deg
+    window.workspace.set_setting(RESIDUAL_TOLERANCE_DEG, issued_with + 2.0)
+    window.refresh()
+    window._picked(window.selected)
+    qtbot.waitUntil(lambda: window.card_view.plot_widget()._tolerance == issued_with)
