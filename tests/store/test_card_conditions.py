@@ -10,14 +10,15 @@ from pathlib import Path
 import pytest
 
 from compass_gui.core import ExactCoefficients
-from compass_gui.core.card_check import card_seal, check_card
+from compass_gui.core.card_check import check_card
 from compass_gui.core.errors import InputError
 from compass_gui.core.json_fields import Field
 from compass_gui.core.record_json import card_from_document, card_to_document
 from compass_gui.core.records import Card, CardConditions, Compass, Vessel
 from compass_gui.store import CompassLog
 from compass_gui.store.log import DATABASE_NAME
-from compass_gui.store.schema import MIGRATIONS, SCHEMA_VERSION
+from compass_gui.store.schema import SCHEMA_VERSION
+from tests.store.old_logs import add_sealed_card, old_log
 
 COEFFICIENTS = ExactCoefficients.from_degrees(A=0.2, B=1.5, C=-2.0, D=1.0, E=0.1)
 CONDITIONS = CardConditions(
@@ -85,28 +86,11 @@ def test_a_card_whose_conditions_cannot_be_stored_readably_is_refused(log: Compa
 
 def _schema_2_log(folder: Path) -> int:
     """A compass log as the program before migration 3 wrote it: one vessel, compass and sealed card."""
-    folder.mkdir()
-    raw = sqlite3.connect(folder / DATABASE_NAME)
-    for script in MIGRATIONS[:2]:
-        raw.executescript(script)
-    raw.execute("PRAGMA user_version = 2")
-    now = "2026-12-13T12:00:00"
-    raw.execute("INSERT INTO vessel (name, imo, created) VALUES ('MV Old', '9074729', ?)", (now,))
-    raw.execute(
-        "INSERT INTO compass (vessel_id, position, serial, created) VALUES (1, 'standard', 'O-1', ?)",
-        (now,),
-    )
-    c = COEFFICIENTS
-    cursor = raw.execute(
-        """INSERT INTO card (compass_id, kind, issued, observer, coef_a, coef_b, coef_c, coef_d, coef_e,
-               lambda, correctors, notes, created, seal)
-           VALUES (1, 'full', '2025-06-01', 'A. Adjuster', ?, ?, ?, ?, ?, 0.9, '{}', 'old card', ?, ?)""",
-        (c.A, c.B, c.C, c.D, c.E, now, json.dumps(card_seal(c))),
-    )
+    raw = old_log(folder, 2, now := "2026-12-13T12:00:00")
+    card_id = add_sealed_card(raw, COEFFICIENTS, "2025-06-01", now)
     raw.commit()
     raw.close()
-    assert cursor.lastrowid is not None
-    return cursor.lastrowid
+    return card_id
 
 
 def test_a_log_of_schema_2_migrates_and_its_cards_have_no_conditions(tmp_path: Path) -> None:

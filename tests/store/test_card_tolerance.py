@@ -20,20 +20,21 @@ import numpy as np
 import pytest
 
 from compass_gui.core import ExactCoefficients, InputError, Ship
-from compass_gui.core.card_check import card_seal, check_card
+from compass_gui.core.card_check import check_card
 from compass_gui.core.json_fields import Field
 from compass_gui.core.record_json import card_from_document, card_to_document
 from compass_gui.core.records import Card, Compass, IssuedCard, Vessel
 from compass_gui.core.settings import RESIDUAL_TOLERANCE_DEG
 from compass_gui.store import CompassLog
 from compass_gui.store.log import DATABASE_NAME
-from compass_gui.store.schema import MIGRATIONS, SCHEMA_VERSION
+from compass_gui.store.schema import SCHEMA_VERSION
 from compass_gui.survey.demo import seed_demo
 from compass_gui.survey.entries import ObservationEntry
 from compass_gui.survey.full import CHECKLIST, FullCompensationFlow
 from compass_gui.survey.shielding_flow import LambdaFlow
 from compass_gui.survey.update import UpdateFlow
 from compass_gui.survey.workspace import Workspace, read_import
+from tests.store.old_logs import add_sealed_card, old_log
 
 COEFFICIENTS = ExactCoefficients.from_degrees(A=0.2, B=1.5, C=-2.0, D=1.0, E=0.1)
 SHIP = Ship.example("compensated")
@@ -119,29 +120,13 @@ def test_a_tolerance_that_cannot_be_read_is_taken_as_not_recorded(
 
 def _schema_5_log(folder: Path) -> int:
     """A compass log as the program before migration 6 wrote it: a vessel, compass and sealed card."""
-    folder.mkdir()
-    raw = sqlite3.connect(folder / DATABASE_NAME)
-    for script in MIGRATIONS[:5]:
-        raw.executescript(script)
-    raw.execute("PRAGMA user_version = 5")
-    now = "2026-06-01T12:00:00"
-    raw.execute("INSERT INTO vessel (name, imo, created) VALUES ('MV Old', '9074729', ?)", (now,))
-    raw.execute(
-        "INSERT INTO compass (vessel_id, position, serial, created) VALUES (1, 'standard', 'O-1', ?)",
-        (now,),
-    )
-    c = COEFFICIENTS
-    cursor = raw.execute(
-        """INSERT INTO card (compass_id, kind, issued, observer, coef_a, coef_b, coef_c, coef_d, coef_e,
-               lambda, correctors, notes, created, seal, conditions)
-           VALUES (1, 'full', '2026-06-01', 'A. Adjuster', ?, ?, ?, ?, ?, 0.9, '{}', 'old card', ?, ?,
-                   '{"position": "Gdynia roads"}')""",
-        (c.A, c.B, c.C, c.D, c.E, now, json.dumps(card_seal(c))),
+    raw = old_log(folder, 5, now := "2026-06-01T12:00:00")
+    card_id = add_sealed_card(
+        raw, COEFFICIENTS, "2026-06-01", now, conditions='{"position": "Gdynia roads"}'
     )
     raw.commit()
     raw.close()
-    assert cursor.lastrowid is not None
-    return cursor.lastrowid
+    return card_id
 
 
 def test_a_log_of_schema_5_migrates_and_its_cards_have_no_tolerance(tmp_path: Path) -> None:

@@ -15,7 +15,8 @@ from compass_gui.core.position import Position
 from compass_gui.core.records import Compass, CompassCheck, Vessel
 from compass_gui.store import CompassLog, HasRecordsError, RecordNotFoundError
 from compass_gui.store.log import DATABASE_NAME
-from compass_gui.store.schema import MIGRATIONS, SCHEMA_VERSION
+from compass_gui.store.schema import SCHEMA_VERSION
+from tests.store.old_logs import old_log
 
 OBSERVED = dt.datetime(2026, 12, 14, 2, 5, 30, tzinfo=dt.UTC)
 GDYNIA = Position(54.535, 18.5833)
@@ -197,18 +198,8 @@ def test_the_checks_are_counted_and_go_only_with_a_confirmed_deletion(log: Compa
 
 
 def _schema_4_log(folder: Path) -> None:
-    """A compass log as the program before migration 5 wrote it: a compass and a card."""
-    folder.mkdir()
-    raw = sqlite3.connect(folder / DATABASE_NAME)
-    for script in MIGRATIONS[:4]:
-        raw.executescript(script)
-    raw.execute("PRAGMA user_version = 4")
-    now = "2025-06-01T12:00:00"
-    raw.execute("INSERT INTO vessel (name, imo, created) VALUES ('MV Old', '9074729', ?)", (now,))
-    raw.execute(
-        "INSERT INTO compass (vessel_id, position, serial, created) VALUES (1, 'standard', 'O-1', ?)",
-        (now,),
-    )
+    """A compass log as the program before migration 5 wrote it: a vessel and its compass."""
+    raw = old_log(folder, 4)
     raw.commit()
     raw.close()
 

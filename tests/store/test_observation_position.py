@@ -16,7 +16,8 @@ from compass_gui.core.record_json import survey_from_document, survey_to_documen
 from compass_gui.core.records import Compass, LogObservation, Survey, Vessel
 from compass_gui.store import CompassLog
 from compass_gui.store.log import DATABASE_NAME
-from compass_gui.store.schema import MIGRATIONS, SCHEMA_VERSION
+from compass_gui.store.schema import SCHEMA_VERSION
+from tests.store.old_logs import old_log
 
 ENTERED = dt.datetime(2026, 12, 14, 3, 6)
 OBSERVED = dt.datetime(2026, 12, 14, 2, 5, 30, tzinfo=dt.UTC)
@@ -104,17 +105,7 @@ def test_an_exported_survey_is_imported_with_positions_and_times(
 
 def _schema_3_log(folder: Path) -> int:
     """A compass log as the program before migration 4 wrote it: one survey with one observation."""
-    folder.mkdir()
-    raw = sqlite3.connect(folder / DATABASE_NAME)
-    for script in MIGRATIONS[:3]:
-        raw.executescript(script)
-    raw.execute("PRAGMA user_version = 3")
-    now = "2025-06-01T12:00:00"
-    raw.execute("INSERT INTO vessel (name, imo, created) VALUES ('MV Old', '9074729', ?)", (now,))
-    raw.execute(
-        "INSERT INTO compass (vessel_id, position, serial, created) VALUES (1, 'standard', 'O-1', ?)",
-        (now,),
-    )
+    raw = old_log(folder, 3, now := "2025-06-01T12:00:00")
     raw.execute("INSERT INTO survey (compass_id, kind, started) VALUES (1, 'full', ?)", (now,))
     cursor = raw.execute(
         """INSERT INTO observation (survey_id, phase, entered, compass_deg, deviation_deg, note)
