@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import importlib.util
 import io
 import sys
@@ -63,19 +64,41 @@ def print_style() -> Iterator[None]:
         yield
 
 
-_WIDTH_FONTS: dict[tuple[float, str], FontProperties] = {}
+_MEASURE_SIZE = 100.0  # pt: widths are measured once at this size and scale with the size
+
+
+@functools.lru_cache(maxsize=8)
+def _measuring_font(weight: str) -> Any:
+    """The page's font (DejaVu Sans) of ``weight``, an FT2Font of our own at 100 pt, 72 dpi."""
+    from matplotlib.font_manager import findfont
+    from matplotlib.ft2font import FT2Font
+
+    font = FT2Font(findfont(FontProperties(family="DejaVu Sans", weight=weight)))
+    font.set_size(_MEASURE_SIZE, 72)
+    return font
+
+
+_MEASURE_LOCK = threading.Lock()  # one font object measures: pages are drawn off the GUI thread
+
+
+@functools.lru_cache(maxsize=8192)
+def _width_pt_at_100(text: str, weight: str) -> float:
+    from matplotlib.ft2font import LoadFlags
+
+    with _MEASURE_LOCK:
+        font = _measuring_font(weight)
+        font.set_text(text, 0.0, flags=LoadFlags.NO_HINTING)  # as text_to_path measures
+        width, _ = font.get_width_height()
+    return float(width) / 64.0  # from subpixels
 
 
 def text_width_mm(text: str, size: float, weight: str = "normal") -> float:
-    """How wide ``text`` prints in the page's font (DejaVu Sans) at ``size`` pt, in mm."""
-    from matplotlib.textpath import text_to_path
+    """How wide ``text`` prints in the page's font (DejaVu Sans) at ``size`` pt, in mm.
 
-    key = (float(size), weight)
-    font = _WIDTH_FONTS.get(key)
-    if font is None:
-        font = _WIDTH_FONTS[key] = FontProperties(family="DejaVu Sans", size=size, weight=weight)
-    width, _, _ = text_to_path.get_text_width_height_descent(text, font, ismath=False)
-    return float(width) * MM_PER_INCH / 72.0
+    Each text is measured once per process (a card measures about eighty, and
+    the same again for every card printed after it).
+    """
+    return _width_pt_at_100(text, weight) * size / _MEASURE_SIZE * MM_PER_INCH / 72.0
 
 
 def fit_size(
