@@ -140,7 +140,6 @@ class ManualWindow(QDialog):
 
     def __init__(self) -> None:
         super().__init__(None, Qt.WindowType.Window)
-        self.setWindowTitle(self.tr("Manual — Compass deviation"))
         self.setModal(False)
         # closing the main window must end the program even while the manual is open
         self.setAttribute(Qt.WidgetAttribute.WA_QuitOnClose, False)
@@ -148,16 +147,13 @@ class ManualWindow(QDialog):
 
         self.find_field = QLineEdit()
         self.find_field.setObjectName("manualFind")
-        self.find_field.setPlaceholderText(
-            self.tr("Find in the manual — Enter or F3: next, Shift+Enter: previous")
-        )
         self.find_field.setClearButtonEnabled(True)
         self.find_field.installEventFilter(_FindKeys(self))
         self.find_field.textEdited.connect(self._find_typed)
-        find_label = QLabel(self.tr("&Find:"))
+        find_label = self.find_label = QLabel()
         find_label.setBuddy(self.find_field)
-        self.previous_button = QPushButton(self.tr("&Previous"))
-        self.next_button = QPushButton(self.tr("&Next"))
+        self.previous_button = QPushButton()
+        self.next_button = QPushButton()
         for button in (self.previous_button, self.next_button):
             button.setAutoDefault(False)  # Enter belongs to the find field
         self.previous_button.clicked.connect(lambda: self.find_next(backward=True))
@@ -198,10 +194,25 @@ class ManualWindow(QDialog):
         layout.addLayout(find_row)
         layout.addWidget(splitter, 1)
 
-        self.language = current_language()
+        self.language = ""
         self.section = SECTIONS[0]
-        self._html = manual_html(self.language)
+        self._html = ""
         self._rendered_for: tuple[str, str] | None = None
+        self.set_language(current_language())
+
+    def set_language(self, code: str) -> None:
+        """Show the manual, and this window's own words, in ``code`` (the language installed)."""
+        self.language = code
+        self.setWindowTitle(self.tr("Manual — Compass deviation"))
+        self.find_field.setPlaceholderText(
+            self.tr("Find in the manual — Enter or F3: next, Shift+Enter: previous")
+        )
+        self.find_label.setText(self.tr("&Find:"))
+        self.previous_button.setText(self.tr("&Previous"))
+        self.next_button.setText(self.tr("&Next"))
+        self.find_status.setText("")
+        self._html = manual_html(code)
+        self._rendered_for = None  # the text is set again even in the same palette
         self._render()
         self._fill_contents()
 
@@ -386,18 +397,11 @@ def open_section() -> str | None:
 
 
 def reload_manual(section: str | None) -> ManualWindow | None:
-    """After a language switch: the open manual again, in the new language, at ``section``."""
-    global _window
-    old = _window
-    if old is None or not shiboken6.isValid(old):
+    """After a language switch: the open manual in the new language, at ``section``."""
+    window = _window
+    if window is None or not shiboken6.isValid(window):
         return None
-    geometry = old.saveGeometry()
-    old.hide()
-    old.deleteLater()
-    _window = None
-    window = show_manual(None, section)
-    window.restoreGeometry(geometry)
-    return window
+    return show_manual(None, section)
 
 
 def show_manual(parent: QWidget | None, section: str | None = None) -> ManualWindow:
@@ -411,9 +415,7 @@ def show_manual(parent: QWidget | None, section: str | None = None) -> ManualWin
     global _window
     window = _window
     if window is not None and shiboken6.isValid(window) and window.language != current_language():
-        window.hide()
-        window.deleteLater()  # built in another language; a new one in this one
-        window = None
+        window.set_language(current_language())  # the same window, in the language now
     if window is None or not shiboken6.isValid(window):
         window = _window = ManualWindow()
         if parent is not None:

@@ -395,7 +395,7 @@ def test_the_manual_opens_in_the_language(translated: MainWindow, qtbot: QtBot) 
     manual.close()
 
 
-def test_switching_with_the_manual_open_opens_it_again_in_the_new_language(
+def test_switching_with_the_manual_open_shows_it_in_the_new_language(
     window: MainWindow, qtbot: QtBot
 ) -> None:
     from compass_gui.ui.manual import open_section, show_manual
@@ -407,6 +407,7 @@ def test_switching_with_the_manual_open_opens_it_again_in_the_new_language(
     from compass_gui.ui import manual as manual_module
 
     again = manual_module._window
-    assert again is not None and again is not manual
+    assert again is manual and again.isVisible()  # the same window, in the new language
     assert "девиаци" in again.browser.toPlainText().lower()
+    assert again.windowTitle() == _tr("ManualWindow", "Manual — Compass deviation")
     again.close()
