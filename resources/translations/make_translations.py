@@ -239,6 +239,9 @@ def update() -> None:
     lupdate(files, [ts_path(language) for language in LANGUAGES])
     lupdate(files, [ts_path("en")], plural_only=True)
     fill_english()
+    for language in LANGUAGES:  # one layout whoever wrote last (lupdate's or ours): no churn
+        tree, _ = read_ts(ts_path(language))
+        write_ts(tree, ts_path(language))
 
 
 def release() -> None:
