@@ -33,13 +33,6 @@ CONDITIONS = CardConditions(
 )
 
 
-@pytest.fixture
-def log(tmp_path: Path) -> CompassLog:
-    opened = CompassLog.open(tmp_path / "data")
-    yield opened
-    opened.close()
-
-
 def _compass(log: CompassLog) -> Compass:
     vessel = log.add_vessel(Vessel("MV Kept", "9074729"))
     return log.add_compass(Compass(vessel.id, "standard", serial="7"))

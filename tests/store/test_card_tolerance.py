@@ -12,7 +12,6 @@ import datetime as dt
 import json
 import math
 import sqlite3
-from collections.abc import Iterator
 from dataclasses import replace
 from pathlib import Path
 
@@ -40,13 +39,6 @@ COEFFICIENTS = ExactCoefficients.from_degrees(A=0.2, B=1.5, C=-2.0, D=1.0, E=0.1
 SHIP = Ship.example("compensated")
 NOW = dt.datetime(2026, 12, 13, 9, 0)
 TODAY = NOW.date()
-
-
-@pytest.fixture
-def log(tmp_path: Path) -> Iterator[CompassLog]:
-    opened = CompassLog.open(tmp_path / "data")
-    yield opened
-    opened.close()
 
 
 def _compass(log: CompassLog) -> Compass:

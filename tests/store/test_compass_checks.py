@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import datetime as dt
 import sqlite3
-from collections.abc import Iterator
 from dataclasses import replace
 from pathlib import Path
 
@@ -25,13 +24,6 @@ SUN = {
     "reduction": {"true_bearing": 139.6, "compass_bearing": 140.0, "variation": 6.2},
     "body": {"azimuth": 139.6, "altitude": 12.5},
 }
-
-
-@pytest.fixture
-def log(tmp_path: Path) -> Iterator[CompassLog]:
-    opened = CompassLog.open(tmp_path / "data")
-    yield opened
-    opened.close()
 
 
 def _compass(log: CompassLog) -> Compass:

@@ -30,13 +30,6 @@ from compass_gui.survey.demo import seed_demo
 TODAY = dt.date(2026, 12, 13)
 
 
-@pytest.fixture
-def log(tmp_path: Path) -> CompassLog:
-    opened = CompassLog.open(tmp_path / "data")
-    yield opened
-    opened.close()
-
-
 def _vessel_with_compass(log: CompassLog) -> tuple[Vessel, Compass]:
     vessel = log.add_vessel(Vessel("Nordic Star", "9074729", "SVXY"))
     return vessel, log.add_compass(

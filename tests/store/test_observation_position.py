@@ -24,13 +24,6 @@ OBSERVED = dt.datetime(2026, 12, 14, 2, 5, 30, tzinfo=dt.UTC)
 GDYNIA = Position(54.535, 18.5833)
 
 
-@pytest.fixture
-def log(tmp_path: Path) -> CompassLog:
-    opened = CompassLog.open(tmp_path / "data")
-    yield opened
-    opened.close()
-
-
 def _survey(log: CompassLog) -> Survey:
     vessel = log.add_vessel(Vessel("MV Kept", "9074729"))
     compass = log.add_compass(Compass(vessel.id, "standard", serial="7"))

@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import datetime as dt
-from collections.abc import Iterator
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -31,13 +29,6 @@ GDANSK = "54°22.0'N 018°40.0'E"
 WHERE = parse_position(GDANSK)
 MORNING = dt.datetime(2026, 6, 1, 8, 0, tzinfo=dt.UTC)
 NOW = dt.datetime(2026, 6, 1, 8, 0, 30, tzinfo=dt.UTC)
-
-
-@pytest.fixture
-def log(tmp_path: Path) -> Iterator[CompassLog]:
-    opened = CompassLog.open(tmp_path)
-    yield opened
-    opened.close()
 
 
 def _sun(**texts: str) -> ObservationEntry:

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -17,13 +16,6 @@ from compass_gui.survey.full import FullCompensationFlow
 from compass_gui.survey.state_check import checked_state
 from compass_gui.survey.update import UpdateFlow
 from tests.survey.test_update_flow import NOW, SHIP, _compass_with_card, _decide
-
-
-@pytest.fixture
-def log(tmp_path: Path) -> CompassLog:
-    opened = CompassLog.open(tmp_path)
-    yield opened
-    opened.close()
 
 
 def _swing_ready(log: CompassLog) -> FullCompensationFlow:

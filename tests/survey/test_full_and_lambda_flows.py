@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import datetime as dt
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -19,13 +18,6 @@ from compass_gui.survey.shielding_flow import LambdaFlow
 
 NOW = dt.datetime(2026, 12, 13, 9, 0)
 DEG = 180.0 / math.pi
-
-
-@pytest.fixture
-def log(tmp_path: Path) -> CompassLog:
-    opened = CompassLog.open(tmp_path)
-    yield opened
-    opened.close()
 
 
 def _compass(log: CompassLog) -> int:

@@ -20,13 +20,6 @@ NOW = dt.datetime(2026, 12, 13, 6, 30)
 SHIP = Ship.example("compensated")
 
 
-@pytest.fixture
-def log(tmp_path: Path) -> CompassLog:
-    opened = CompassLog.open(tmp_path)
-    yield opened
-    opened.close()
-
-
 def _compass_with_card(
     log: CompassLog, lam: float | None = SHIP.lam, valid_until: dt.date = dt.date(2026, 12, 1)
 ) -> int:

@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import datetime as dt
 import math
-from collections.abc import Iterator
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -28,13 +26,6 @@ STORM = SHIP.with_correctors(
     dP=math.radians(2.0) * SHIP.lam * SHIP.H, dQ=math.radians(-1.0) * SHIP.lam * SHIP.H
 )
 HERE = Position(54.5, 18.6)
-
-
-@pytest.fixture
-def log(tmp_path: Path) -> Iterator[CompassLog]:
-    opened = CompassLog.open(tmp_path)
-    yield opened
-    opened.close()
 
 
 def _compass_with_card(log: CompassLog) -> int:
