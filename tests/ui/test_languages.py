@@ -371,7 +371,9 @@ def test_the_printed_card_and_report_are_in_the_language_with_a_decimal_comma(
     assert first.survey_id is not None
     write_pdf(render_report(workspace.survey_record(first.survey_id), context), report)
     report_text = pdf_text(report)
-    assert _tr("SurveyReport", "Preparation") in report_text or re.search(r"\d,\d", report_text)
+    heading = _tr("SurveyReport", "Observations as entered")
+    assert heading != "Observations as entered" and heading in report_text
+    assert re.search(r"\b\d+,\d+°", report_text)  # the report's numbers with the comma too
     english, translated_words = _vocabularies(code)
     left = sorted(
         w
@@ -411,3 +413,28 @@ def test_switching_with_the_manual_open_shows_it_in_the_new_language(
     assert "девиаци" in again.browser.toPlainText().lower()
     assert again.windowTitle() == _tr("ManualWindow", "Manual — Compass deviation")
     again.close()
+
+
+def test_compass_gui_lang_starts_in_polish_with_its_and_qts_translations(tmp_path: Path) -> None:
+    """The command line itself: ``compass-gui --lang pl`` (then the setting, unchanged, again)."""
+    import os
+    import subprocess
+    import sys
+
+    env = {**os.environ, "QT_QPA_PLATFORM": "offscreen", "LANGUAGE": "en"}
+    code = "import sys; from compass_gui.app import main; sys.exit(main(sys.argv[1:]))"
+
+    def start(*argv: str) -> str:
+        done = subprocess.run(
+            [sys.executable, "-c", code, "--check", "--data-dir", str(tmp_path), *argv],
+            capture_output=True,
+            text=True,
+            timeout=120,
+            check=False,
+            env=env,
+        )
+        assert done.returncode == 0, done.stderr
+        return done.stdout
+
+    assert "language pl (translations: compass_gui_pl, qtbase_pl)" in start("--lang", "pl")
+    assert "language en (translations: compass_gui_en)" in start()  # one start only
